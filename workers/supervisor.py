@@ -1,0 +1,247 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Run a Blender render worker as a child process, with limits enforced from outside.
+
+The supervisor holds no bpy. It starts ``matfarm.workers.child``, sends it typed requests over a
+private pipe, and while it waits it watches the clock and the child's resident memory: past the
+request's ``timeout_s`` or ``memory_mb`` the child is killed and the request is reported as
+``timeout`` or ``crash``; a child that dies on its own (a native crash, ``os._exit``) is a
+``crash`` with the signal or exit code. A fresh child is started for the next request. Children
+are also recycled after ``max_renders`` requests or when their memory grows past
+``recycle_rss_mb``.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import select
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import msgspec
+
+from matfarm.errors import WorkerError
+from matfarm.workers import protocol
+from matfarm.workers.protocol import RenderRequest, RenderResult
+from matfarm.workers.studio import RenderSettings
+
+log = logging.getLogger(__name__)
+POLL_S = 0.02
+
+
+@dataclass(frozen=True)
+class WorkerSettings:
+    """How a supervised render worker runs."""
+
+    render: RenderSettings = RenderSettings()
+    """Settings the child builds its studio with (requests may override them)."""
+    max_renders: int = 500
+    """Recycle the child after this many requests."""
+    recycle_rss_mb: float = 1536.0
+    """Recycle the child after a request that leaves it above this resident memory."""
+    address_space_mb: int = 0
+    """Hard RLIMIT_AS for the child (0: none; the supervisor's RSS watch still applies)."""
+    startup_timeout_s: float = 120.0
+    """How long a new child may take to import bpy and build the studio."""
+    group_library: str | None = None
+    """Folder of the node-group library (``index.json`` + ``.blend`` files), if any."""
+    max_nodes: int = 256
+    """Node-count cap per program."""
+    python: str = sys.executable
+    """Interpreter that runs the child (it must have bpy)."""
+
+
+class Supervisor:
+    """One supervised Blender child; ``render`` is the whole interface."""
+
+    def __init__(self, settings: WorkerSettings | None = None) -> None:
+        self.settings = settings or WorkerSettings()
+        self._tmp = tempfile.TemporaryDirectory(prefix="matfarm-worker-")
+        self.workdir = Path(self._tmp.name)
+        self.proc: subprocess.Popen | None = None
+        self._tx: Any = None
+        self._rx: Any = None
+        self.served_by_child = 0
+        self.starts = 0
+        self.last_ready: protocol.Ready | None = None
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    def start(self) -> protocol.Ready:
+        """Start a child (if none is alive) and wait until its studio is built."""
+        if self.alive():
+            return self.last_ready
+        self._reap()
+        req_r, req_w = os.pipe()
+        res_r, res_w = os.pipe()
+        s = self.settings
+        cmd = [s.python, "-m", "matfarm.workers.child", "--in-fd", str(req_r),
+               "--out-fd", str(res_w), "--workdir", str(self.workdir),
+               "--settings", msgspec.json.encode(s.render).decode(),
+               "--max-nodes", str(s.max_nodes), "--address-space-mb", str(s.address_space_mb)]
+        if s.group_library:
+            cmd += ["--groups", str(s.group_library)]
+        log_path = self.workdir / "child.log"
+        with open(log_path, "wb") as log_fh:
+            self.proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL,
+                                         stdout=subprocess.DEVNULL, stderr=log_fh,
+                                         pass_fds=(req_r, res_w), cwd=self.workdir,
+                                         start_new_session=True)
+        os.close(req_r)
+        os.close(res_w)
+        self._tx = os.fdopen(req_w, "wb")
+        self._rx = os.fdopen(res_r, "rb", buffering=0)
+        self.starts += 1
+        self.served_by_child = 0
+        payload = self._wait(time.monotonic() + s.startup_timeout_s, memory_mb=None)
+        if not isinstance(payload, bytes):
+            tail = self.log_tail()
+            self._kill()
+            raise WorkerError(f"render worker failed to start ({payload}): {tail}")
+        self.last_ready = protocol.decode(payload, protocol.Ready)
+        log.info("render worker %s ready in %.2fs (Blender %s)", self.last_ready.pid,
+                 self.last_ready.startup_s, self.last_ready.blender)
+        return self.last_ready
+
+    def alive(self) -> bool:
+        """Whether a child is running."""
+        return self.proc is not None and self.proc.poll() is None
+
+    @property
+    def pid(self) -> int | None:
+        """Process id of the current child."""
+        return self.proc.pid if self.alive() else None
+
+    def close(self) -> None:
+        """Stop the child (politely, then by force)."""
+        if self.alive():
+            try:
+                protocol.write_frame(self._tx, protocol.Shutdown())
+                self.proc.wait(timeout=10)
+            except (OSError, subprocess.TimeoutExpired):
+                self._kill()
+        self._reap()
+        self._tmp.cleanup()
+
+    def __enter__(self) -> Supervisor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def recycle(self) -> None:
+        """Replace the child with a fresh one at the next request."""
+        if self.alive():
+            try:
+                protocol.write_frame(self._tx, protocol.Shutdown())
+                self.proc.wait(timeout=10)
+            except (OSError, subprocess.TimeoutExpired):
+                self._kill()
+        self._reap()
+
+    # -- requests ----------------------------------------------------------------------------
+    def render(self, req: RenderRequest) -> RenderResult:
+        """Serve ``req`` in the child; timeouts and crashes come back as results."""
+        self.start()
+        started = time.monotonic()
+        try:
+            protocol.write_frame(self._tx, req)
+        except OSError:
+            return self._lost(req, "crash", "the render worker died before the request")
+        lim = req.settings
+        payload = self._wait(started + lim.timeout_s, memory_mb=lim.memory_mb)
+        if isinstance(payload, bytes):
+            result = protocol.decode(payload, RenderResult)
+            self.served_by_child += 1
+            if (self.served_by_child >= self.settings.max_renders
+                    or result.rss_mb > self.settings.recycle_rss_mb):
+                log.info("recycling render worker after %d requests (%.0f MiB)",
+                         self.served_by_child, result.rss_mb)
+                self.recycle()
+            return result
+        kind, reason = payload
+        return self._lost(req, kind, reason)
+
+    def _lost(self, req: RenderRequest, kind: str, reason: str) -> RenderResult:
+        pid = self.proc.pid if self.proc else 0
+        self._kill()
+        self._reap()
+        return RenderResult(request_id=req.request_id, valid=False, error_kind=kind,
+                            reason=reason, worker_pid=pid)
+
+    def _wait(self, deadline: float, memory_mb: int | None) -> bytes | tuple[str, str]:
+        """A frame from the child, or ``(error_kind, reason)`` when it can't deliver one."""
+        fd = self._rx.fileno()
+        while True:
+            ready, _, _ = select.select([fd], [], [], POLL_S)
+            if ready:
+                payload = protocol.read_frame(self._rx)
+                if payload is not None:
+                    return payload
+                return "crash", self._death_reason()
+            if self.proc.poll() is not None:
+                return "crash", self._death_reason()
+            if memory_mb is not None:
+                rss = _rss_mb(self.proc.pid)
+                if rss > memory_mb:
+                    return "crash", (f"the render worker exceeded its memory limit"
+                                     f" ({rss:.0f} MiB > {memory_mb} MiB) and was killed")
+            if time.monotonic() > deadline:
+                return "timeout", "the program did not finish in time and the render worker" \
+                                  " was killed"
+
+    def _death_reason(self) -> str:
+        try:
+            code = self.proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            return "the render worker stopped answering"
+        if code < 0:
+            name = signal.Signals(-code).name
+            return f"the render worker crashed ({name}){self._tail_note()}"
+        return f"the render worker exited with code {code}{self._tail_note()}"
+
+    def _tail_note(self) -> str:
+        tail = self.log_tail(3)
+        return f": {tail}" if tail else ""
+
+    def log_tail(self, lines: int = 5) -> str:
+        """The last lines the child wrote to stderr."""
+        path = self.workdir / "child.log"
+        try:
+            text = path.read_bytes()[-4000:].decode("utf-8", "replace")
+        except OSError:
+            return ""
+        return " | ".join(x.strip() for x in text.splitlines()[-lines:] if x.strip())
+
+    def _kill(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.kill()
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                log.error("render worker %s did not die", self.proc.pid)
+
+    def _reap(self) -> None:
+        for stream in (self._tx, self._rx):
+            if stream is not None:
+                try:
+                    stream.close()
+                except OSError:
+                    pass
+        self._tx = self._rx = None
+        if self.proc is not None and self.proc.poll() is None:
+            self._kill()
+        self.proc = None
+
+
+def _rss_mb(pid: int) -> float:
+    try:
+        with open(f"/proc/{pid}/statm", encoding="ascii") as fh:
+            return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except (OSError, ValueError, IndexError):
+        return 0.0
