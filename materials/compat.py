@@ -331,13 +331,17 @@ def map_enum(shim: NodeShim, attr: str, value: Any) -> Any:
 
 
 def convert_value(value: Any, old_type: str, new_type: str) -> Any:
-    """Convert a 3.3 socket value to the current socket's type (float <-> colour/vector)."""
-    old_arr, new_arr = isinstance(value, list), _is_array_socket(new_type)
-    if old_arr == new_arr:
+    """Convert a value of a 3.3 socket type to the current socket's type (float <-> colour).
+
+    Only the socket *types* decide: a value that does not fit its own socket is passed on
+    unchanged, so Blender rejects it as 3.3 would have.
+    """
+    old_arr, new_arr = _is_array_socket(old_type), _is_array_socket(new_type)
+    if old_arr == new_arr or isinstance(value, list) != old_arr:
         return value
     if new_arr:
-        width = 4 if "Color" in new_type else 3
-        return [float(value)] * (width - 1) + ([1.0] if width == 4 else [float(value)])
+        v = float(value)
+        return [v, v, v, 1.0] if "Color" in new_type else [v, v, v]
     return sum(value[:3]) / 3.0
 
 

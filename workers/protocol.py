@@ -16,7 +16,6 @@ import msgspec
 from matfarm.workers.studio import RenderSettings
 
 SCHEMA_VERSION = 1
-VALID_MIN_JPEG_BYTES = 12_000
 ErrorKind = Literal["policy", "syntax", "runtime", "timeout", "crash", "degenerate"]
 Dialect = Literal["auto", "3.3", "5.0"]
 _FRAME = struct.Struct("!I")

@@ -155,6 +155,9 @@ def apply_render_settings(bpy: Any, scene: Any, s: RenderSettings) -> None:
     r.image_settings.color_mode = "RGB"
     r.image_settings.quality = s.jpeg_quality
     r.use_file_extension = True
+    for prop in r.bl_rna.properties:  # no date/time/render-time stamps: same program, same bytes
+        if prop.identifier.startswith("use_stamp"):
+            setattr(r, prop.identifier, False)
     r.threads_mode = "FIXED" if s.threads else "AUTO"
     if s.threads:
         r.threads = s.threads

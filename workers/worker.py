@@ -20,7 +20,8 @@ from matfarm.workers import studio
 from matfarm.workers.execute import detect_dialect, execute_program
 from matfarm.workers.export import export_blend
 from matfarm.workers.groups import NodeGroupLibrary
-from matfarm.workers.protocol import VALID_MIN_JPEG_BYTES, RenderRequest, RenderResult
+from matfarm.workers.protocol import RenderRequest, RenderResult
+from matfarm.workers.validate import judge, strip_jpeg_comments
 
 log = logging.getLogger(__name__)
 
@@ -126,11 +127,11 @@ class BlenderWorker:
             return RenderResult(valid=True, rss_mb=rss_mb(), **common)
         jpeg, render_s = self._render()
         blend = self._export(material, req, jpeg) if req.export_blend else b""
-        valid = len(jpeg) >= VALID_MIN_JPEG_BYTES
-        reason = "" if valid else (f"render is {len(jpeg)} bytes, under the {VALID_MIN_JPEG_BYTES}"
-                                   "-byte validity threshold (no visible structure)")
-        return RenderResult(valid=valid, error_kind=None if valid else "degenerate",
-                            reason=reason, jpeg=jpeg, jpeg_bytes=len(jpeg), render_s=render_s,
+        verdict = judge(jpeg)
+        return RenderResult(valid=verdict.valid,
+                            error_kind=None if verdict.valid else "degenerate",
+                            reason=verdict.reason, jpeg=jpeg, jpeg_bytes=verdict.jpeg_bytes,
+                            render_s=render_s,
                             blend=blend, rss_mb=rss_mb(), **common)
 
     def _fail(self, base: dict, kind: str, reason: str, line: int | None,
@@ -144,7 +145,7 @@ class BlenderWorker:
         start = time.perf_counter()
         self.bpy.ops.render.render(write_still=True)
         render_s = time.perf_counter() - start
-        data = out.read_bytes()
+        data = strip_jpeg_comments(out.read_bytes())
         out.unlink()
         return data, render_s
 

@@ -1,0 +1,58 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The one place matfarm reads its environment. Everything else receives settings objects.
+
+| variable | meaning | default |
+|---|---|---|
+| ``MATFARM_NODE_GROUPS`` | folder of the node-group library (``index.json`` + ``.blend``) | none |
+| ``MATFARM_WORKER_PYTHON`` | interpreter that runs Blender children (needs bpy) | this one |
+| ``MATFARM_MAX_RENDERS`` | recycle a Blender child after this many requests | 500 |
+| ``MATFARM_RECYCLE_RSS_MB`` | recycle a child whose memory passes this (MiB) | 1536 |
+| ``MATFARM_MAX_NODES`` | node-count cap per program | 256 |
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from matfarm.errors import ConfigError
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Process-wide settings, read once by an entry point and passed down."""
+
+    node_groups: str | None = None
+    """Node-group library folder."""
+    worker_python: str = sys.executable
+    """Interpreter for Blender children."""
+    max_renders: int = 500
+    """Requests per Blender child before it is recycled."""
+    recycle_rss_mb: float = 1536.0
+    """Resident memory (MiB) above which a child is recycled after its request."""
+    max_nodes: int = 256
+    """Node-count cap per program."""
+
+
+def _int(env: Mapping[str, str], key: str, default: int) -> int:
+    raw = env.get(key)
+    if raw is None or raw == "":
+        return default
+    try:
+        return int(raw)
+    except ValueError as err:
+        raise ConfigError(f"{key} must be an integer, got {raw!r}") from err
+
+
+def load_settings(env: Mapping[str, str] | None = None) -> Settings:
+    """Settings from the environment (``os.environ`` unless given)."""
+    env = os.environ if env is None else env
+    return Settings(
+        node_groups=env.get("MATFARM_NODE_GROUPS") or None,
+        worker_python=env.get("MATFARM_WORKER_PYTHON") or sys.executable,
+        max_renders=_int(env, "MATFARM_MAX_RENDERS", 500),
+        recycle_rss_mb=float(_int(env, "MATFARM_RECYCLE_RSS_MB", 1536)),
+        max_nodes=_int(env, "MATFARM_MAX_NODES", 256),
+    )

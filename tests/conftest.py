@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Shared fixtures: real supervised Blender workers, corpus paths."""
+
+from __future__ import annotations
+
+import uuid
+from pathlib import Path
+
+import pytest
+
+from matfarm.workers.protocol import RenderRequest
+from matfarm.workers.studio import RenderSettings
+from matfarm.workers.supervisor import Supervisor, WorkerSettings
+
+TESTS = Path(__file__).parent
+CORPUS_33 = TESTS / "corpus" / "compat33"
+HOSTILE = TESTS / "corpus" / "hostile"
+
+# Small and fast: for behaviour tests that do not judge validity.
+FAST = RenderSettings(samples=1, resolution=64, timeout_s=60.0)
+# The default preset at full size: for validity (the 12 KB rule is defined at 512x512).
+FULL = RenderSettings()
+
+
+def request(source: str, settings: RenderSettings = FAST, **kw) -> RenderRequest:
+    """A render request for ``source``."""
+    return RenderRequest(request_id=uuid.uuid4().hex, source=source, settings=settings, **kw)
+
+
+@pytest.fixture(scope="session")
+def supervisor():
+    """One persistent, supervised Blender worker for the whole session."""
+    sup = Supervisor(WorkerSettings(render=FAST))
+    yield sup
+    sup.close()

@@ -1,0 +1,155 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The supervised Blender worker, with real bpy renders."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+from matfarm.workers.protocol import AssetInfo
+from matfarm.workers.studio import RenderSettings
+from matfarm.workers.supervisor import Supervisor, WorkerSettings
+from tests.builders import noise_program, program, uniform_program
+from tests.conftest import FAST, FULL, request
+
+pytestmark = pytest.mark.blender
+
+
+def test_textured_program_is_valid(supervisor):
+    res = supervisor.render(request(noise_program(), FULL))
+    assert res.valid, res.reason
+    assert res.error_kind is None
+    assert res.jpeg_bytes == len(res.jpeg) >= 12_000
+    assert res.jpeg[:2] == b"\xff\xd8"
+    assert res.exec_s > 0 and res.render_s > 0
+    assert res.dialect == "3.3"
+
+
+def test_uniform_colour_is_degenerate_under_default_preset(supervisor):
+    for color in [(0.5, 0.3, 0.2, 1.0), (0.9, 0.9, 0.9, 1.0), (0.05, 0.2, 0.6, 1.0)]:
+        res = supervisor.render(request(uniform_program(color), FULL))
+        assert not res.valid
+        assert res.error_kind == "degenerate"
+        assert res.jpeg_bytes < 12_000
+        assert "12000" in res.reason
+
+
+def test_same_program_renders_same_pixels(supervisor):
+    a = supervisor.render(request(noise_program()))
+    b = supervisor.render(request(uniform_program()))
+    c = supervisor.render(request(noise_program()))
+    assert a.jpeg == c.jpeg != b.jpeg
+
+
+def test_runtime_error_names_the_program_line(supervisor):
+    src = program("out = nodes.new('ShaderNodeOutputMaterial')", "x = nodes.new('NoSuchNode')")
+    res = supervisor.render(request(src))
+    assert res.error_kind == "runtime"
+    assert res.line == 8
+    assert "NoSuchNode" in res.reason
+
+
+def test_wrong_socket_value_is_runtime_error(supervisor):
+    src = program("b = nodes.new('ShaderNodeBsdfPrincipled')",
+                  "b.inputs[0].default_value = 0.5")
+    res = supervisor.render(request(src))
+    assert res.error_kind == "runtime" and res.line == 8
+
+
+def test_syntax_and_policy_errors(supervisor):
+    res = supervisor.render(request(program("x = (")))
+    assert res.error_kind == "syntax"
+    res = supervisor.render(request(program("import os")))
+    assert res.error_kind == "policy" and res.line == 7
+
+
+def test_missing_entry_point_and_bad_output(supervisor):
+    res = supervisor.render(request("import bpy\n"))
+    assert res.error_kind == "policy"
+    res = supervisor.render(request(program("pass")))
+    assert res.error_kind == "degenerate"  # ran, but an empty material shows nothing
+
+
+def test_timeout_kills_and_replaces_the_worker():
+    with Supervisor(WorkerSettings(render=FAST)) as sup:
+        pid = sup.start().pid
+        res = sup.render(request(program("while True:", "    pass"),
+                                 FAST.replace(timeout_s=3.0)))
+        assert res.error_kind == "timeout"
+        assert not res.valid
+        ok = sup.render(request(noise_program()))
+        assert ok.jpeg_bytes > 0 and ok.worker_pid != pid
+
+
+def test_memory_limit_is_enforced_from_outside():
+    with Supervisor(WorkerSettings(render=FAST)) as sup:
+        src = program("x = [0.5]", "for i in range(40):", "    x = x + x")
+        t0 = time.monotonic()
+        res = sup.render(request(src, FAST.replace(memory_mb=1024)))
+        assert res.error_kind == "crash"
+        assert "memory limit" in res.reason
+        assert time.monotonic() - t0 < 60
+        assert sup.render(request(noise_program())).jpeg_bytes > 0
+
+
+def test_killed_worker_is_a_crash_and_recovers():
+    with Supervisor(WorkerSettings(render=FAST)) as sup:
+        pid = sup.start().pid
+        slow = FAST.replace(resolution=512, samples=256, timeout_s=120)
+        threading.Timer(1.0, os.kill, (pid, signal.SIGKILL)).start()
+        res = sup.render(request(noise_program(), slow))
+        assert res.error_kind == "crash"
+        assert "SIGKILL" in res.reason
+        again = sup.render(request(noise_program()))
+        assert again.jpeg_bytes > 0 and again.worker_pid != pid
+
+
+def test_worker_is_recycled_after_max_renders():
+    with Supervisor(WorkerSettings(render=FAST, max_renders=2)) as sup:
+        pids = [sup.render(request(noise_program())).worker_pid for _ in range(5)]
+        assert pids[0] == pids[1] != pids[2] == pids[3] != pids[4]
+        assert sup.starts == 3
+
+
+def test_render_settings_apply_per_request(supervisor):
+    small = supervisor.render(request(noise_program(), FAST.replace(resolution=32)))
+    big = supervisor.render(request(noise_program(), FAST.replace(resolution=128)))
+    assert small.jpeg_bytes < big.jpeg_bytes
+
+
+def test_export_blend_as_asset_with_preview(supervisor, tmp_path):
+    asset = AssetInfo(name="Rusty", description="from a test", tags=("metal", "rust"))
+    res = supervisor.render(request(noise_program(), FAST, export_blend=True, asset=asset))
+    assert res.valid or res.error_kind == "degenerate"
+    assert len(res.blend) > 1000
+    path = tmp_path / "rusty.blend"
+    path.write_bytes(res.blend)
+    check = tmp_path / "check.py"
+    check.write_text(
+        "import bpy, sys\n"
+        f"path = {str(path)!r}\n"
+        "with bpy.data.libraries.load(path, assets_only=True) as (src, dst):\n"
+        "    names = [str(n) for n in src.materials]\n"
+        "    dst.materials = list(names)\n"
+        "m = dst.materials[0]\n"
+        "p = m.preview\n"
+        "px = list(p.image_pixels_float)\n"
+        "print('RESULT', names, m.asset_data is not None, sorted(t.name for t in m.asset_data.tags),"
+        " m.asset_data.description, tuple(p.image_size), max(px) > 0.05)\n")
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, str(check)], capture_output=True, text=True,
+                         timeout=120)
+    line = next(x for x in out.stdout.splitlines() if x.startswith("RESULT"))
+    assert "['Rusty'] True ['metal', 'rust'] from a test (256, 256) True" in line
+
+
+def test_render_settings_validation():
+    with pytest.raises(ValueError):
+        RenderSettings(engine="povray")
+    with pytest.raises(ValueError):
+        RenderSettings(samples=0)
