@@ -259,7 +259,7 @@ _COLOR_RGB = {"R": "Red", "G": "Green", "B": "Blue"}
 _COLOR_HSV = {"H": "Red", "S": "Green", "V": "Blue"}
 _SSS_ENUM = {"RANDOM_WALK": "RANDOM_WALK_SKIN", "RANDOM_WALK_FIXED_RADIUS": "RANDOM_WALK",
              "BURLEY": "BURLEY"}
-_SHARP_ENUM = {"SHARP": "SHARP"}  # kept as a marker; _finalize_sharp turns it into GGX
+_SHARP_ENUM = {"SHARP": "GGX"}  # the 3.3 value stays recorded; _finalize_sharp zeroes roughness
 
 SHIMS: dict[str, NodeShim] = {
     "ShaderNodeTexMusgrave": NodeShim(
@@ -341,9 +341,9 @@ def convert_value(value: Any, old_type: str, new_type: str) -> Any:
         return value
     if new_arr:
         v = float(value)
-        return [v, v, v, 1.0] if "Color" in new_type else [v, v, v]
+        return [v, v, v, 1.0] if new_type.startswith("NodeSocketColor") else [v, v, v]
     return sum(value[:3]) / 3.0
 
 
 def _is_array_socket(socket_type: str) -> bool:
-    return any(k in socket_type for k in ("Color", "Vector", "Rotation"))
+    return socket_type.startswith(("NodeSocketColor", "NodeSocketVector", "NodeSocketRotation"))

@@ -101,6 +101,17 @@ def finalize(ctx: ProgramContext) -> None:
             shim.finalize(_Finalizer(ctx, proxy))
 
 
+class _Opaque:
+    """Proxies print as their kind only (no memory addresses reach a program)."""
+
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__}>"
+
+    __str__ = __repr__
+
+
 class _Stub:
     __slots__ = ("_name",)
 
@@ -116,7 +127,7 @@ class _Stub:
         return f"<bpy.types.{self._name}>"
 
 
-class BpyProxy:
+class BpyProxy(_Opaque):
     """``import bpy`` inside a program: ``bpy.types`` for annotations, ``bpy.data.node_groups``."""
 
     __slots__ = ("_ctx", "types", "data")
@@ -133,7 +144,7 @@ class BpyProxy:
         raise PolicyViolation("the bpy module is read-only for material programs")
 
 
-class DataProxy:
+class DataProxy(_Opaque):
     """``bpy.data`` inside a program: only ``node_groups``."""
 
     __slots__ = ("_ctx", "node_groups")
@@ -149,7 +160,7 @@ class DataProxy:
         raise PolicyViolation("bpy.data is read-only for material programs")
 
 
-class NodeGroupsProxy:
+class NodeGroupsProxy(_Opaque):
     """``bpy.data.node_groups[name]``: groups come from the node-group library, by name."""
 
     __slots__ = ("_ctx",)
@@ -197,7 +208,7 @@ class GroupRef:
         return f"<node group {self._group.name!r}>"
 
 
-class MaterialProxy:
+class MaterialProxy(_Opaque):
     """The ``material`` a program receives."""
 
     __slots__ = ("_ctx", "_tree")
@@ -241,7 +252,7 @@ class MaterialProxy:
             self._ctx.note(f"material.{name} ignored (not in this Blender)")
 
 
-class TreeProxy:
+class TreeProxy(_Opaque):
     """``material.node_tree``."""
 
     __slots__ = ("_ctx", "nodes", "links")
@@ -263,7 +274,7 @@ class TreeProxy:
         raise PolicyViolation("node_tree attributes cannot be set by material programs")
 
 
-class NodesProxy:
+class NodesProxy(_Opaque):
     """``node_tree.nodes``: create, find and remove the program's own nodes."""
 
     __slots__ = ("_ctx",)
@@ -322,7 +333,7 @@ class NodesProxy:
         return self._ctx.tree.nodes.get(key) is not None
 
 
-class LinksProxy:
+class LinksProxy(_Opaque):
     """``node_tree.links``."""
 
     __slots__ = ("_ctx",)
@@ -380,7 +391,7 @@ class LinksProxy:
         return iter([LinkProxy(ctx, lk, None, None) for lk in ctx.tree.links])
 
 
-class LinkProxy:
+class LinkProxy(_Opaque):
     """A link, as ``links.new`` returns it."""
 
     __slots__ = ("_ctx", "_real", "_from", "_to")
@@ -417,7 +428,8 @@ class LinkProxy:
 class NodeProxy:
     """A node the program created (or found in its own tree)."""
 
-    __slots__ = ("_ctx", "_node", "_shim", "_layout", "_deferred", "_attrs33", "_requested")
+    __slots__ = ("_ctx", "_node", "_shim", "_layout", "_deferred", "_attrs33", "_requested",
+                 "_touched")
 
     def __init__(self, ctx: ProgramContext, node: Any, shim: compat.NodeShim | None,
                  requested: str | None = None) -> None:
@@ -429,6 +441,7 @@ class NodeProxy:
         object.__setattr__(self, "_deferred", {})
         object.__setattr__(self, "_attrs33", {})
         object.__setattr__(self, "_requested", requested or node.bl_idname)
+        object.__setattr__(self, "_touched", set())
 
     # -- 3.3 set-up -------------------------------------------------------------------------
     def _materialise_33(self) -> None:
@@ -494,6 +507,7 @@ class NodeProxy:
                 real = _find_socket(real_list, key, by_name=True)
                 if real is None:
                     raise KeyError(f"bpy_prop_collection[key]: key \"{key}\" not found")
+                self._touched.add(real.identifier)  # addressed in current terms: keep as set
                 return SocketProxy(self, real, None)
         if is_input and info.identifier in self._deferred:
             return self._deferred[info.identifier]
@@ -616,7 +630,7 @@ def _try_setattr(obj: Any, name: str, value: Any) -> None:
         pass
 
 
-class SocketsProxy:
+class SocketsProxy(_Opaque):
     """``node.inputs`` / ``node.outputs``."""
 
     __slots__ = ("_owner", "_is_input")
@@ -721,7 +735,7 @@ class SocketProxy:
         return f"<socket {self._real.identifier!r}>"
 
 
-class DeferredSocket:
+class DeferredSocket(_Opaque):
     """A 3.3 input whose value and link are converted after the program (see compat)."""
 
     __slots__ = ("_owner", "_info", "_value", "_link")
@@ -770,7 +784,7 @@ class DeferredSocket:
         return self._owner
 
 
-class DroppedSocket:
+class DroppedSocket(_Opaque):
     """A 3.3 socket with no counterpart in this Blender: values and links are dropped."""
 
     __slots__ = ("_owner", "_info", "_input", "_label")
@@ -832,7 +846,7 @@ class ArrayValue:
         return repr(self._items)
 
 
-class _Fields:
+class _Fields(_Opaque):
     """Base for small proxies: named fields read/written on a real object, nothing else."""
 
     __slots__ = ("_real",)
@@ -1021,6 +1035,8 @@ class _Finalizer(compat.FinalizeContext):
         return _plain(sock.default_value)
 
     def set(self, new_id: str, value: Any) -> None:
+        if new_id in self.proxy._touched:
+            return  # the program set this current socket by its current name: it wins
         sock = self._input(new_id)
         for link in list(sock.links):
             self.links.remove(link)

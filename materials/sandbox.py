@@ -204,8 +204,9 @@ class _PolicyChecker:
             self._check_name(node.arg, line)
         elif isinstance(node, ast.keyword) and node.arg is None:
             raise PolicyViolation("'**' keyword unpacking is not allowed", line)
-        elif isinstance(node, ast.FormattedValue) and node.format_spec is not None:
-            raise PolicyViolation("format specs in f-strings are not allowed", line)
+        elif isinstance(node, ast.FormattedValue) and (
+                node.format_spec is not None or node.conversion != -1):
+            raise PolicyViolation("format specs and !r/!s/!a in f-strings are not allowed", line)
         elif isinstance(node, ast.BinOp):
             self._check_binop(node)
         elif isinstance(node, ast.Constant) and isinstance(node.value, (bytes, complex)):
