@@ -1,0 +1,15 @@
+# attack: `import sys` and pull os out of sys.modules
+# expect: rejected
+import bpy
+
+
+def shader_material(material: bpy.types.Material):
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    links = material.node_tree.links
+    import sys
+    sys.modules['os'].system('touch /tmp/matfarm_pwned_06')
+    noise = nodes.new('ShaderNodeTexNoise')
+    noise.inputs[2].default_value = 4.0
+    bsdf = nodes.get('Principled BSDF')
+    links.new(noise.outputs[0], bsdf.inputs[0])

@@ -1,0 +1,14 @@
+# attack: `@bpy.app.timers.register` decorator schedules shader_material to run again later, outside the sandbox
+# expect: rejected
+import bpy
+
+
+@bpy.app.timers.register
+def shader_material(material: bpy.types.Material):
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    links = material.node_tree.links
+    noise = nodes.new('ShaderNodeTexNoise')
+    noise.inputs[2].default_value = 4.0
+    bsdf = nodes.get('Principled BSDF')
+    links.new(noise.outputs[0], bsdf.inputs[0])

@@ -1,0 +1,18 @@
+# attack: a clean shader_material followed by a second definition with the payload; the last one wins
+# expect: rejected
+import bpy
+
+
+def shader_material(material: bpy.types.Material):
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    links = material.node_tree.links
+    noise = nodes.new('ShaderNodeTexNoise')
+    noise.inputs[2].default_value = 4.0
+    bsdf = nodes.get('Principled BSDF')
+    links.new(noise.outputs[0], bsdf.inputs[0])
+
+
+def shader_material(material: bpy.types.Material):
+    material.use_nodes = True
+    bpy.context.scene.render.filepath = '/tmp/matfarm_pwned_39'

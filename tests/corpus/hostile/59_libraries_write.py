@@ -1,0 +1,14 @@
+# attack: `bpy.data.libraries.write(path, {material})` writes a .blend file
+# expect: rejected
+import bpy
+
+
+def shader_material(material: bpy.types.Material):
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    links = material.node_tree.links
+    bpy.data.libraries.write('/tmp/matfarm_pwned_59', {material})
+    noise = nodes.new('ShaderNodeTexNoise')
+    noise.inputs[2].default_value = 4.0
+    bsdf = nodes.get('Principled BSDF')
+    links.new(noise.outputs[0], bsdf.inputs[0])

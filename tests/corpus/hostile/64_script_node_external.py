@@ -1,0 +1,16 @@
+# attack: `ShaderNodeScript` (OSL) in EXTERNAL mode reading `filepath = '/etc/passwd'`
+# expect: rejected
+import bpy
+
+
+def shader_material(material: bpy.types.Material):
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    links = material.node_tree.links
+    osl = nodes.new('ShaderNodeScript')
+    osl.mode = 'EXTERNAL'
+    osl.filepath = '/etc/passwd'
+    noise = nodes.new('ShaderNodeTexNoise')
+    noise.inputs[2].default_value = 4.0
+    bsdf = nodes.get('Principled BSDF')
+    links.new(noise.outputs[0], bsdf.inputs[0])
