@@ -30,6 +30,7 @@ DENIED_NODE_TYPES = {
     "ShaderNodeTexPointDensity": "point density reads objects outside the material",
 }
 EXTRA_NODE_TYPES = ("NodeFrame", "NodeReroute")
+PASS_THROUGH = {"ShaderNodeGroup", "NodeFrame", "NodeReroute"}  # sockets depend on the instance
 NODE_FIELDS = {"name", "label", "location", "width", "hide", "mute", "select", "show_options",
                "show_preview", "show_texture", "use_custom_color", "color"}
 DENIED_NODE_PROPS = {"filepath", "bytecode", "bytecode_hash", "script", "image", "object",
@@ -294,7 +295,7 @@ class NodesProxy(_Opaque):
         if len(ctx.tree.nodes) >= ctx.max_nodes:
             raise ProgramLimitError(f"node limit of {ctx.max_nodes} nodes reached")
         shim = None
-        if ctx.dialect == "3.3" and type in compat.layouts_33():
+        if ctx.dialect == "3.3" and type in compat.layouts_33() and type not in PASS_THROUGH:
             shim = compat.shim_for(type)
         real = ctx.tree.nodes.new(shim.new_type if shim else type)
         proxy = NodeProxy(ctx, real, shim, requested=type)

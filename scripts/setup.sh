@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Set up matfarm on a fresh Debian/Ubuntu machine: system libraries, a .venv, the package.
+#   scripts/setup.sh            runtime only
+#   scripts/setup.sh --test     also the test tools and the test services (redis, Blender 3.4.1)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+want_test=0
+[ "${1:-}" = "--test" ] && want_test=1
+
+apt_install() {
+  local missing=()
+  for pkg in "$@"; do dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg"); done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" != 0 ] || ! command -v apt-get >/dev/null; then
+    echo "setup: please install these system packages: ${missing[*]}" >&2
+    return 0
+  fi
+  echo "setup: installing ${missing[*]}"
+  apt-get update -qq || true
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+# bpy loads these at run time (X/GL client libraries, even when rendering headless).
+apt_install libxrender1 libxi6 libxkbcommon0 libsm6 libxfixes3 libxxf86vm1 libegl1 libgl1
+if [ $want_test = 1 ]; then
+  # redis-server for the job store tests; Debian's Blender 3.4.1 is the 3.x fidelity oracle.
+  apt_install redis-server blender
+fi
+
+PY=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+  "$PY" -m venv .venv
+fi
+.venv/bin/python -m pip install -q --upgrade pip
+if [ $want_test = 1 ]; then
+  .venv/bin/python -m pip install -q -e ".[test]"
+else
+  .venv/bin/python -m pip install -q -e .
+fi
+echo "setup: done (.venv/bin/matfarm)"
