@@ -138,7 +138,8 @@ def test_export_blend_as_asset_with_preview(supervisor, tmp_path):
         "m = dst.materials[0]\n"
         "p = m.preview\n"
         "px = list(p.image_pixels_float)\n"
-        "print('RESULT', names, m.asset_data is not None, sorted(t.name for t in m.asset_data.tags),"
+        "tags = sorted(t.name for t in m.asset_data.tags)\n"
+        "print('RESULT', names, m.asset_data is not None, tags,"
         " m.asset_data.description, tuple(p.image_size), max(px) > 0.05)\n")
     import subprocess
     import sys

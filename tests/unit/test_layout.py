@@ -1,0 +1,82 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Architecture rules from DESIGN.md/STYLE.md, checked on the source tree."""
+
+from __future__ import annotations
+
+import ast
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PACKAGES = ["matfarm", "materials", "workers"]
+LAYERS = ["materials", "workers", "actors", "jobs", "api"]  # each may import only leftwards
+
+
+def _sources():
+    for pkg in PACKAGES:
+        for path in (ROOT / pkg).rglob("*.py"):
+            if "data" in path.relative_to(ROOT).parts:
+                continue  # generator scripts run inside Blender
+            yield path, ast.parse(path.read_text(), filename=str(path))
+
+
+def _imports(tree):
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            yield from (a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            yield node.module
+
+
+def test_bpy_is_imported_only_by_workers():
+    allowed = {"workers"}
+    for path, tree in _sources():
+        top = path.relative_to(ROOT).parts[0]
+        if "bpy" in {m.split(".")[0] for m in _imports(tree)}:
+            assert top in allowed, f"{path} imports bpy"
+
+
+def test_imports_flow_one_way():
+    for path, tree in _sources():
+        top = path.relative_to(ROOT).parts[0]
+        if top not in LAYERS:
+            continue
+        for mod in _imports(tree):
+            parts = mod.split(".")
+            if parts[0] == "matfarm" and len(parts) > 1 and parts[1] in LAYERS:
+                assert LAYERS.index(parts[1]) <= LAYERS.index(top), f"{path} imports {mod}"
+
+
+def test_one_exec_site():
+    for path, tree in _sources():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
+                    and node.func.id in {"exec", "eval", "compile"}:
+                assert path.name == "sandbox.py", f"{path}:{node.lineno} calls {node.func.id}"
+
+
+def test_environment_is_read_only_in_settings():
+    for path, tree in _sources():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Attribute) and node.attr in {"environ", "getenv"}:
+                assert path.name == "settings.py" and path.parent.name == "matfarm", \
+                    f"{path}:{node.lineno} reads the environment"
+
+
+def test_no_print_in_package_code():
+    for path, tree in _sources():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+                assert node.func.id != "print", f"{path}:{node.lineno} prints"
+
+
+@pytest.mark.skipif(shutil.which("ruff") is None and not (ROOT / ".venv/bin/ruff").exists(),
+                    reason="ruff is not installed")
+def test_ruff_is_clean():
+    ruff = shutil.which("ruff") or str(ROOT / ".venv/bin/ruff")
+    out = subprocess.run([ruff, "check", *PACKAGES, "bench", "tests"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
