@@ -118,14 +118,8 @@ class Supervisor:
         return self.proc.pid if self.alive() else None
 
     def close(self) -> None:
-        """Stop the child (politely, then by force)."""
-        if self.alive():
-            try:
-                protocol.write_frame(self._tx, protocol.Shutdown())
-                self.proc.wait(timeout=10)
-            except (OSError, subprocess.TimeoutExpired):
-                self._kill()
-        self._reap()
+        """Stop the child (politely, then by force) and remove the working directory."""
+        self.recycle()
         self._tmp.cleanup()
 
     def __enter__(self) -> Supervisor:

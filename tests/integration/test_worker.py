@@ -154,3 +154,14 @@ def test_render_settings_validation():
         RenderSettings(engine="povray")
     with pytest.raises(ValueError):
         RenderSettings(samples=0)
+
+
+@pytest.mark.slow
+def test_eevee_renders_headless():
+    """EEVEE works without a GPU through software EGL (slowly: ~30 s even at 64 px)."""
+    eevee = FAST.replace(engine="eevee", resolution=64, samples=1, timeout_s=600)
+    with Supervisor(WorkerSettings(render=eevee)) as sup:
+        a = sup.render(request(noise_program(), eevee))
+        b = sup.render(request(uniform_program(), eevee))
+    assert a.error_kind in (None, "degenerate") and a.jpeg_bytes > 0, a.reason
+    assert a.jpeg != b.jpeg
