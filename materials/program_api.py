@@ -494,6 +494,11 @@ class NodeProxy:
         real_list = self._node.inputs if is_input else self._node.outputs
         layout = self._layout
         if layout is None:
+            if isinstance(key, str):
+                real = _find_socket(real_list, key, by_name=True)
+                if real is None:
+                    raise KeyError(f"bpy_prop_collection[key]: key \"{key}\" not found")
+                return SocketProxy(self, real, None)
             return SocketProxy(self, real_list[key], None)
         infos = layout.inputs if is_input else layout.outputs
         if isinstance(key, int):

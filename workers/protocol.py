@@ -13,6 +13,7 @@ from typing import Any, BinaryIO, Literal
 
 import msgspec
 
+from matfarm.materials.graph import MaterialGraph
 from matfarm.workers.studio import RenderSettings
 
 SCHEMA_VERSION = 1
@@ -56,6 +57,8 @@ class RenderRequest(msgspec.Struct, frozen=True, kw_only=True, tag=True):
     """Also return the material (and its node groups) as a ``.blend`` file."""
     asset: AssetInfo | None = None
     """With ``export_blend``: mark the material as an asset with our render as its preview."""
+    describe: bool = False
+    """Also return the material's node graph (for parameter spaces and transpiling)."""
 
 
 class RenderResult(msgspec.Struct, frozen=True, kw_only=True):
@@ -93,12 +96,15 @@ class RenderResult(msgspec.Struct, frozen=True, kw_only=True):
     """Resident memory of that child after the request."""
     stdout: str = ""
     """What the program printed (truncated)."""
+    graph: MaterialGraph | None = None
+    """The node graph the program built, when the request asked for it."""
 
     def summary(self) -> dict[str, Any]:
         """The result without binary payloads, for JSON lines and logs."""
         out = msgspec.structs.asdict(self)
         out.pop("jpeg")
         out.pop("blend")
+        out.pop("graph")
         out["compat"] = list(self.compat)
         return out
 

@@ -45,8 +45,10 @@ class WorkerSettings:
     """Recycle the child after this many requests."""
     recycle_rss_mb: float = 1536.0
     """Recycle the child after a request that leaves it above this resident memory."""
-    address_space_mb: int = 0
-    """Hard RLIMIT_AS for the child (0: none; the supervisor's RSS watch still applies)."""
+    address_space_mb: int = 8192
+    """Hard RLIMIT_AS of a CPU child, so a runaway allocation fails inside the program as a
+    MemoryError (0: none). Not applied to GPU or EEVEE children: drivers reserve huge address
+    ranges. The supervisor's resident-memory watch applies to every child."""
     startup_timeout_s: float = 120.0
     """How long a new child may take to import bpy and build the studio."""
     group_library: str | None = None
@@ -80,10 +82,12 @@ class Supervisor:
         req_r, req_w = os.pipe()
         res_r, res_w = os.pipe()
         s = self.settings
+        cpu_only = s.render.device == "cpu" and s.render.engine == "cycles"
         cmd = [s.python, "-m", "matfarm.workers.child", "--in-fd", str(req_r),
                "--out-fd", str(res_w), "--workdir", str(self.workdir),
                "--settings", msgspec.json.encode(s.render).decode(),
-               "--max-nodes", str(s.max_nodes), "--address-space-mb", str(s.address_space_mb)]
+               "--max-nodes", str(s.max_nodes),
+               "--address-space-mb", str(s.address_space_mb if cpu_only else 0)]
         if s.group_library:
             cmd += ["--groups", str(s.group_library)]
         log_path = self.workdir / "child.log"

@@ -17,6 +17,7 @@ from typing import Any
 
 from matfarm.materials.sandbox import PolicyViolation, ProgramRuntimeError, ProgramSyntaxError
 from matfarm.workers import studio
+from matfarm.workers.describe import describe_tree
 from matfarm.workers.execute import detect_dialect, execute_program
 from matfarm.workers.export import export_blend
 from matfarm.workers.groups import NodeGroupLibrary
@@ -119,6 +120,8 @@ class BlenderWorker:
             return self._fail(base, "runtime", f"{type(err).__name__}: {err}", None, start)
         common = dict(base, compat=outcome.notes, node_count=outcome.node_count,
                       exec_s=outcome.exec_s, stdout=outcome.stdout)
+        if req.describe:
+            common["graph"] = describe_tree(self.bpy, material.node_tree)
         if studio.scene_fingerprint(self.bpy, self.scene) != self.fingerprint:
             self._build(self.settings)
             return RenderResult(valid=False, error_kind="policy", rss_mb=rss_mb(),

@@ -18,6 +18,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from matfarm.errors import MatfarmError
 from matfarm.settings import load_settings
 from matfarm.workers.protocol import AssetInfo, RenderRequest, RenderResult
 from matfarm.workers.studio import DENOISERS, DEVICES, ENGINES, PRESETS, RenderSettings
@@ -113,10 +114,15 @@ def run(args: argparse.Namespace) -> int:
     jobs = list(zip(programs, names, strict=True))
     sups = [Supervisor(wsettings) for _ in range(workers)]
     try:
+        for sup in sups:
+            sup.start()
         chunks = [jobs[i::workers] for i in range(workers)]
         with ThreadPoolExecutor(workers) as pool:
             done = list(pool.map(lambda sc: [(j, _render_one(sc[0], j, settings, args))
                                              for j in sc[1]], zip(sups, chunks, strict=True)))
+    except MatfarmError as err:
+        sys.stderr.write(f"matfarm render: {err}\n")
+        return 2
     finally:
         for s in sups:
             s.close()
