@@ -41,3 +41,14 @@ def uniform_program(color=(0.5, 0.3, 0.2, 1.0)) -> str:
         "links.new(bsdf.outputs[0], out.inputs[0])",
         f"bsdf.inputs[0].default_value = {list(color)}",
     )
+
+
+def flat_principled_program(color=(0.05, 0.15, 0.6, 1.0), roughness=0.2) -> str:
+    """A flat Principled BSDF colour (3.3 indices): no texture, so it must be degenerate."""
+    return program(
+        "out = nodes.new('ShaderNodeOutputMaterial')",
+        "bsdf = nodes.new('ShaderNodeBsdfPrincipled')",
+        "links.new(bsdf.outputs[0], out.inputs[0])",
+        f"bsdf.inputs[0].default_value = {list(color)}",
+        f"bsdf.inputs[9].default_value = {roughness}",
+    )

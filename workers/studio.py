@@ -42,8 +42,11 @@ class RenderSettings:
     """``cycles`` or ``eevee`` (EEVEE needs a GPU to be practical: ~45 s per frame on a CPU)."""
     device: str = "cpu"
     """Cycles device: ``cpu`` or a GPU backend (``cuda``, ``optix``, ...)."""
-    samples: int = 16
-    """Cycles samples per pixel (fixed count, adaptive sampling off) or EEVEE TAA samples."""
+    samples: int = 8
+    """Cycles samples per pixel (fixed count, adaptive sampling off) or EEVEE TAA samples.
+
+    8 is the fewest at which sampling noise no longer pushes flat materials over the 12 KB
+    validity threshold (``docs/render-presets.md``)."""
     resolution: int = 512
     """Square output size in pixels; the paper renders 512x512."""
     threads: int = 0
@@ -92,7 +95,7 @@ class RenderSettings:
 
 
 PRESETS: dict[str, RenderSettings] = {
-    "draft": RenderSettings(samples=4),
+    "draft": RenderSettings(samples=4),  # noise can make flat colours count as valid
     "default": RenderSettings(),
     "quality": RenderSettings(samples=64),
     "gpu": RenderSettings(device="optix", samples=64),

@@ -13,7 +13,7 @@ import pytest
 from matfarm.workers.protocol import AssetInfo
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
-from tests.builders import noise_program, program, uniform_program
+from tests.builders import flat_principled_program, noise_program, program, uniform_program
 from tests.conftest import FAST, FULL, request
 
 pytestmark = pytest.mark.blender
@@ -30,8 +30,11 @@ def test_textured_program_is_valid(supervisor):
 
 
 def test_uniform_colour_is_degenerate_under_default_preset(supervisor):
-    for color in [(0.5, 0.3, 0.2, 1.0), (0.9, 0.9, 0.9, 1.0), (0.05, 0.2, 0.6, 1.0)]:
-        res = supervisor.render(request(uniform_program(color), FULL))
+    flats = [uniform_program(c) for c in [(0.5, 0.3, 0.2, 1.0), (0.9, 0.9, 0.9, 1.0),
+                                          (0.05, 0.2, 0.6, 1.0)]]
+    flats += [flat_principled_program(), flat_principled_program((0.8, 0.8, 0.8, 1.0), 0.5)]
+    for src in flats:
+        res = supervisor.render(request(src, FULL))
         assert not res.valid
         assert res.error_kind == "degenerate"
         assert res.jpeg_bytes < 12_000
