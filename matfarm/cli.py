@@ -9,8 +9,9 @@ import sys
 
 from matfarm import __version__
 from matfarm.commands import render as render_cmd
+from matfarm.commands import transpile as transpile_cmd
 
-COMMANDS = {"render": render_cmd}
+COMMANDS = {"render": render_cmd, "transpile": transpile_cmd}
 
 
 def build_parser() -> argparse.ArgumentParser:

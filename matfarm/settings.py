@@ -8,6 +8,11 @@
 | ``MATFARM_MAX_RENDERS`` | recycle a Blender child after this many requests | 500 |
 | ``MATFARM_RECYCLE_RSS_MB`` | recycle a child whose memory passes this (MiB) | 1536 |
 | ``MATFARM_MAX_NODES`` | node-count cap per program | 256 |
+| ``MATFARM_VGG19_WEIGHTS`` | VGG19 checkpoint (torchvision ``IMAGENET1K_V1`` format) | hub cache |
+| ``TORCH_HOME`` | torch hub root (``XDG_CACHE_HOME/torch`` if unset) | ``~/.cache/torch`` |
+| ``MATFARM_CLIP_MODEL`` | Hugging Face id of the CLIP model | ``openai/clip-vit-base-patch32`` |
+| ``MATFARM_CLIP_DIR`` | local folder of a saved CLIP model | HF cache |
+| ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
 
 from __future__ import annotations
@@ -34,6 +39,16 @@ class Settings:
     """Resident memory (MiB) above which a child is recycled after its request."""
     max_nodes: int = 256
     """Node-count cap per program."""
+    vgg19_weights: str | None = None
+    """VGG19 checkpoint file; ``None``: the torch hub cache under ``torch_home``."""
+    torch_home: str | None = None
+    """torch hub root; ``None``: ``~/.cache/torch``."""
+    clip_model: str = "openai/clip-vit-base-patch32"
+    """Hugging Face id of the CLIP model used by the ``clip`` metric."""
+    clip_dir: str | None = None
+    """Local folder of a saved CLIP model; ``None``: look ``clip_model`` up in ``hf_cache``."""
+    hf_cache: str | None = None
+    """Hugging Face hub cache folder; ``None``: transformers' default."""
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -55,4 +70,25 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         max_renders=_int(env, "MATFARM_MAX_RENDERS", 500),
         recycle_rss_mb=float(_int(env, "MATFARM_RECYCLE_RSS_MB", 1536)),
         max_nodes=_int(env, "MATFARM_MAX_NODES", 256),
+        vgg19_weights=env.get("MATFARM_VGG19_WEIGHTS") or None,
+        torch_home=_torch_home(env),
+        clip_model=env.get("MATFARM_CLIP_MODEL") or "openai/clip-vit-base-patch32",
+        clip_dir=env.get("MATFARM_CLIP_DIR") or None,
+        hf_cache=_hf_cache(env),
     )
+
+
+def _torch_home(env: Mapping[str, str]) -> str | None:
+    if env.get("TORCH_HOME"):
+        return env["TORCH_HOME"]
+    if env.get("XDG_CACHE_HOME"):
+        return os.path.join(env["XDG_CACHE_HOME"], "torch")
+    return None
+
+
+def _hf_cache(env: Mapping[str, str]) -> str | None:
+    if env.get("HF_HUB_CACHE"):
+        return env["HF_HUB_CACHE"]
+    if env.get("HF_HOME"):
+        return os.path.join(env["HF_HOME"], "hub")
+    return None

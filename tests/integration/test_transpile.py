@@ -42,3 +42,16 @@ def test_literals_round_trip_float32():
         f = float(np.float32(v))
         assert float(np.float32(float(literal(f)))) == f
     assert literal([1.0, 0.5]) == "[1.0, 0.5]" and literal("MIX") == "'MIX'"
+
+
+def test_transpile_cli(tmp_path):
+    from matfarm.cli import main
+
+    out = tmp_path / "velvet.py"
+    src = CORPUS_33 / "05_crushed_velvet.py"
+    assert main(["transpile", str(src), "--out", str(out)]) == 0
+    text = out.read_text()
+    assert "ShaderNodeBsdfSheen" in text and "'ASHIKHMIN'" in text
+    bad = tmp_path / "bad.py"
+    bad.write_text("import os\n")
+    assert main(["transpile", str(bad), "--out", str(tmp_path / "x.py")]) == 1
