@@ -7,12 +7,16 @@ Three ways to render the same programs at the same settings, in one run:
   ``bpy.ops.render.render`` is timed (the floor: nothing but the render);
 * ``persistent``: ``Supervisor.render`` round trips (sandbox check, program run, compat, render,
   JPEG clean-up, datablock clean-up, IPC), the way matfarm serves every request;
-* ``fresh``: a new Python+bpy process per render that builds the studio, runs the program with a
-  plain ``exec`` and renders, as the paper's ``render.py`` does per candidate.
+* ``fresh``: a new Python+bpy process per render that builds the studio, runs the program (with
+  the same sandbox and compat code) and renders: the paper's process model, one Blender launch
+  per candidate (``render.py``).
 
 Prints one JSON line per (mode, program) and a summary line with the ratios.
 
-    .venv/bin/python bench/render_worker.py [--repeats 3] [--samples 16] PROGRAM.py...
+    .venv/bin/python bench/render_worker.py [--repeats 3] [--samples 8] PROGRAM.py...
+
+The three modes are interleaved per program and repeat, so other load on the machine falls on
+all three alike.
 """
 
 from __future__ import annotations
@@ -31,111 +35,139 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 BARE = textwrap.dedent("""
-    import sys, time, json
+    import sys, time
     import bpy
     from matfarm.workers import studio
     from matfarm.workers.execute import execute_program
     settings = studio.RenderSettings(samples=int(sys.argv[1]))
     scene = studio.build_studio_scene(bpy, settings)
     plane = bpy.data.objects[studio.PLANE_NAME]
-    out = {}
-    for path in sys.argv[3:]:
-        mat = bpy.data.materials.new("Material")
-        mat.node_tree.nodes.clear()
-        plane.data.materials.clear(); plane.data.materials.append(mat)
-        execute_program(mat, open(path).read(), "3.3")
-        scene.render.filepath = "/tmp/matfarm_bench_bare.jpg"
-        times = []
-        for _ in range(int(sys.argv[2])):
+    scene.render.filepath = "/tmp/matfarm_bench_bare.jpg"
+    mat = None
+    print("READY", flush=True)
+    for line in sys.stdin:
+        cmd, _, arg = line.strip().partition(" ")
+        if cmd == "LOAD":
+            if mat is not None:
+                bpy.data.materials.remove(mat)
+            mat = bpy.data.materials.new("Material")
+            mat.node_tree.nodes.clear()
+            plane.data.materials.clear(); plane.data.materials.append(mat)
+            execute_program(mat, open(arg).read(), "3.3")
+            print("OK", flush=True)
+        elif cmd == "RENDER":
             t = time.perf_counter()
             bpy.ops.render.render(write_still=True)
-            times.append(time.perf_counter() - t)
-        out[path] = times
-        bpy.data.materials.remove(mat)
-    print("BENCH " + json.dumps(out))
+            print(time.perf_counter() - t, flush=True)
 """)
 
 FRESH = textwrap.dedent("""
     import sys
     import bpy
     from matfarm.workers import studio
+    from matfarm.workers.execute import execute_program
     settings = studio.RenderSettings(samples=int(sys.argv[1]))
     scene = studio.build_studio_scene(bpy, settings)
     mat = bpy.data.materials.new("Material")
     mat.node_tree.nodes.clear()
     plane = bpy.data.objects[studio.PLANE_NAME]
     plane.data.materials.clear(); plane.data.materials.append(mat)
-    ns = {"bpy": bpy}
-    exec(open(sys.argv[2]).read(), ns)
-    ns["shader_material"](mat)
+    execute_program(mat, open(sys.argv[2]).read(), "3.3")
     scene.render.filepath = sys.argv[3]
     bpy.ops.render.render(write_still=True)
 """)
 
 
-def bench_bare(programs: list[Path], samples: int, repeats: int) -> dict[str, list[float]]:
-    """Render-call times in one warm process."""
+class _BareProcess:
+    """A warm bpy process that holds one material and times only the render call."""
+
+    def __init__(self, samples: int) -> None:
+        with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as fh:
+            fh.write(BARE)
+        self.proc = subprocess.Popen([sys.executable, fh.name, str(samples)], text=True,
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL)
+        self._expect("READY")
+
+    def _expect(self, prefix: str) -> str:
+        while True:
+            line = self.proc.stdout.readline()
+            if not line:
+                raise RuntimeError("bare bpy process died")
+            if line.startswith(prefix) or prefix == "":
+                return line
+
+    def load(self, path: Path) -> None:
+        self.proc.stdin.write(f"LOAD {path}\n")
+        self.proc.stdin.flush()
+        self._expect("OK")
+
+    def render(self) -> float:
+        self.proc.stdin.write("RENDER\n")
+        self.proc.stdin.flush()
+        while True:
+            line = self.proc.stdout.readline()
+            try:
+                return float(line)
+            except ValueError:
+                if not line:
+                    raise RuntimeError("bare bpy process died") from None
+
+    def close(self) -> None:
+        self.proc.stdin.close()
+        self.proc.wait(timeout=30)
+
+
+def _fresh(path: Path, samples: int) -> float:
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as fh:
-        fh.write(BARE)
-    out = subprocess.run([sys.executable, fh.name, str(samples), str(repeats),
-                          *map(str, programs)], capture_output=True, text=True, check=True)
-    line = next(x for x in out.stdout.splitlines() if x.startswith("BENCH "))
-    return json.loads(line[6:])
+        fh.write(FRESH)
+    t = time.perf_counter()
+    subprocess.run([sys.executable, fh.name, str(samples), str(path),
+                    "/tmp/matfarm_bench_fresh.jpg"], capture_output=True, check=True)
+    return time.perf_counter() - t
 
 
-def bench_persistent(programs: list[Path], samples: int, repeats: int) -> dict[str, list[float]]:
-    """Full request round trips through one supervised worker (after one warm-up request)."""
+def run_interleaved(programs: list[Path], samples: int, repeats: int) -> dict:
+    """For each program and repeat: one bare render, one worker request, one fresh process."""
     from matfarm.workers.protocol import RenderRequest
     from matfarm.workers.studio import RenderSettings
     from matfarm.workers.supervisor import Supervisor, WorkerSettings
 
     settings = RenderSettings(samples=samples)
-    out: dict[str, list[float]] = {}
+    results: dict[str, dict[str, list[float]]] = {"bare": {}, "persistent": {}, "fresh": {}}
+    bare = _BareProcess(samples)
     with Supervisor(WorkerSettings(render=settings)) as sup:
         sup.start()
         for path in programs:
             src = path.read_text()
+            bare.load(path)
+            bare.render()  # warm-up: first render of a material compiles its kernels
             sup.render(RenderRequest(request_id="warm", source=src, settings=settings))
-            times = []
+            for mode in results:
+                results[mode][str(path)] = []
             for _ in range(repeats):
+                results["bare"][str(path)].append(bare.render())
                 t = time.perf_counter()
                 res = sup.render(RenderRequest(request_id=uuid.uuid4().hex, source=src,
                                                settings=settings))
-                times.append(time.perf_counter() - t)
+                results["persistent"][str(path)].append(time.perf_counter() - t)
                 assert res.jpeg_bytes > 0, res.reason
-            out[str(path)] = times
-    return out
-
-
-def bench_fresh(programs: list[Path], samples: int, repeats: int) -> dict[str, list[float]]:
-    """A new bpy process per render, as the paper's code does."""
-    with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as fh:
-        fh.write(FRESH)
-    out: dict[str, list[float]] = {}
-    for path in programs:
-        times = []
-        for _ in range(repeats):
-            t = time.perf_counter()
-            subprocess.run([sys.executable, fh.name, str(samples), str(path),
-                            "/tmp/matfarm_bench_fresh.jpg"], capture_output=True, check=True)
-            times.append(time.perf_counter() - t)
-        out[str(path)] = times
-    return out
+                results["fresh"][str(path)].append(_fresh(path, samples))
+    bare.close()
+    return results
 
 
 def main() -> None:
     """Run the three modes and print JSON lines."""
     ap = argparse.ArgumentParser()
     ap.add_argument("programs", nargs="+", type=Path)
-    ap.add_argument("--samples", type=int, default=16)
+    ap.add_argument("--samples", type=int, default=8)
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
     import bpy  # noqa: F401 - version for the record
 
-    results = {}
-    for mode, fn in (("bare", bench_bare), ("persistent", bench_persistent),
-                     ("fresh", bench_fresh)):
-        results[mode] = fn(args.programs, args.samples, args.repeats)
+    results = run_interleaved(args.programs, args.samples, args.repeats)
+    for mode in results:
         for prog, times in results[mode].items():
             print(json.dumps({"mode": mode, "program": Path(prog).name,
                               "median_s": statistics.median(times), "times_s": times}))
