@@ -615,10 +615,9 @@ def _find_socket(sockets: Any, key: str, by_name: bool = False) -> Any:
     for s in sockets:
         if s.identifier == key:
             return s
-    if by_name:
-        for s in sockets:
-            if s.name == key:
-                return s
+    if by_name:  # like bpy: among same-named sockets (Mix A/B...), the available one wins
+        named = [s for s in sockets if s.name == key]
+        return next((s for s in named if s.enabled), named[0] if named else None)
     return None
 
 

@@ -5,12 +5,15 @@ from __future__ import annotations
 
 import pytest
 
+from matfarm.materials.library import entries
 from matfarm.materials.transpile import literal, to_named
 from matfarm.workers.studio import RenderSettings
 from tests.conftest import CORPUS_33, request
 
 pytestmark = pytest.mark.blender
-PROGRAMS = sorted(CORPUS_33.glob("*.py")) + sorted((CORPUS_33.parents[2] / "examples").glob("*.py"))
+EXAMPLES = CORPUS_33.parents[2] / "examples"
+PROGRAMS = (sorted(CORPUS_33.glob("*.py")) + sorted(EXAMPLES.glob("*.py"))
+            + [e.path for e in entries()])
 SMALL = RenderSettings(samples=2, resolution=96)
 
 
