@@ -3,7 +3,7 @@
 
 For each candidate setting (Cycles samples, with or without a denoiser) every program is
 rendered in one persistent worker; the noise is the RMSE of the decoded render against a
-128-sample reference of the same program. Flat (uniform) materials must stay under the 12,000-
+64-sample reference of the same program. Flat (uniform) materials must stay under the 12,000-
 byte validity threshold: sampling noise adds JPEG bytes, and a noisy flat colour that passes as
 "valid" would break the paper's rule.
 
@@ -42,8 +42,8 @@ FLAT = {
     "flat_glossy": "b = nodes.new('ShaderNodeBsdfGlossy')\n"
                    "    b.inputs[1].default_value = 0.25",
 }
-CANDIDATES = [("none", s) for s in (1, 2, 4, 8, 16, 32, 64)] + [("oidn", 4), ("oidn", 16)]
-REFERENCE_SAMPLES = 128
+CANDIDATES = [("none", s) for s in (1, 2, 4, 8, 16)] + [("oidn", 4), ("oidn", 16)]
+REFERENCE_SAMPLES = 64
 
 
 def _flat_program(body: str) -> str:
