@@ -1,4 +1,4 @@
-# covers: ShaderNodeBlackbody(Temperature 1500 K default implicit), ShaderNodeEmission(Strength), ShaderNodeTexMusgrave(HYBRID_MULTIFRACTAL 3D, Offset/Gain/Lacunarity set), ShaderNodeTexNoise(Distortion 5 linked), ShaderNodeValToRGB(EASE), ShaderNodeMixShader, ShaderNodeBsdfDiffuse, ShaderNodeBump
+# covers: ShaderNodeBlackbody(Temperature 1500 K default implicit), ShaderNodeEmission(Strength), ShaderNodeTexMusgrave(HYBRID_MULTIFRACTAL 3D, Offset/Gain/Lacunarity set), ShaderNodeTexNoise(Distortion 5 linked), ShaderNodeValToRGB(EASE), ShaderNodeMixShader, ShaderNodeBsdfDiffuse, ShaderNodeBump (acyclic)
 import bpy
 def shader_material(material: bpy.types.Material):
     material.use_nodes = True
@@ -23,7 +23,6 @@ def shader_material(material: bpy.types.Material):
     links.new(emission.outputs[0], mix_shader.inputs[2])
     links.new(musgrave_texture.outputs[0], colorramp.inputs[0])
     links.new(noise_texture.outputs[1], musgrave_texture.inputs[0])
-    links.new(musgrave_texture.outputs[0], noise_texture.inputs[5])
     links.new(bump.outputs[0], diffuse_bsdf.inputs[2])
     links.new(musgrave_texture.outputs[0], bump.inputs[2])
     links.new(blackbody.outputs[0], emission.inputs[0])
