@@ -28,5 +28,5 @@ def test_matches_blender_341(supervisor, path, tmp_path):
     assert ours.valid, ours.reason
     oracle = render_oracle(path, tmp_path / "oracle.jpg", samples=SETTINGS.samples)
     diff = compare(oracle, ours.jpeg)
-    assert diff["corr_8px"] > 0.8, diff
-    assert diff["mae_8px"] < 0.12, diff
+    assert diff["corr_8px"] > 0.95, diff
+    assert diff["mae_8px"] < 0.05, diff
