@@ -9,9 +9,10 @@ import sys
 
 from matfarm import __version__
 from matfarm.commands import render as render_cmd
+from matfarm.commands import score as score_cmd
 from matfarm.commands import transpile as transpile_cmd
 
-COMMANDS = {"render": render_cmd, "transpile": transpile_cmd}
+COMMANDS = {"render": render_cmd, "transpile": transpile_cmd, "score": score_cmd}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -11,15 +11,16 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PACKAGES = ["matfarm", "materials", "workers"]
+PACKAGES = ["matfarm", "materials", "workers", "scoring"]
 LAYERS = ["materials", "workers", "actors", "jobs", "api"]  # each may import only leftwards
 
 
 def _sources():
     for pkg in PACKAGES:
         for path in (ROOT / pkg).rglob("*.py"):
-            if "data" in path.relative_to(ROOT).parts:
-                continue  # generator scripts run inside Blender
+            parts = path.relative_to(ROOT).parts
+            if "data" in parts or ("library" in parts and path.name != "__init__.py"):
+                continue  # Blender-side generator scripts; library material programs
             yield path, ast.parse(path.read_text(), filename=str(path))
 
 
