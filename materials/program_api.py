@@ -97,7 +97,6 @@ def finalize(ctx: ProgramContext) -> None:
         shim = proxy._shim
         if shim is None or not proxy._alive():
             continue
-        proxy._flush_deferred_defaults()
         if shim.finalize is not None:
             shim.finalize(_Finalizer(ctx, proxy))
 
@@ -469,9 +468,6 @@ class NodeProxy:
                 real.default_value = value
         if shim.note:
             self._ctx.note(shim.note)
-
-    def _flush_deferred_defaults(self) -> None:
-        """Nothing to do: deferred sockets hold their values until ``finalize`` reads them."""
 
     def _alive(self) -> bool:
         try:

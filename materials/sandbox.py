@@ -302,24 +302,23 @@ def make_builtins(printer: Callable[[str], None], modules: Mapping[str, Any]) ->
     return safe
 
 
-def run_program(checked: CheckedProgram, material: Any, modules: Mapping[str, Any],
-                printer: Callable[[str], None] | None = None) -> None:
+def run_program(checked: CheckedProgram, material: Any, modules: Mapping[str, Any]) -> str:
     """Execute a checked program and call its ``shader_material(material)``.
 
     ``material`` and ``modules`` are the proxies the program may touch. Errors come back as
     :class:`ProgramRuntimeError` with the program's line number; sandbox refusals raised by the
-    proxies stay :class:`PolicyViolation`.
+    proxies stay :class:`PolicyViolation`. Returns what the program printed (truncated).
     """
     out: list[str] = []
     budget = [MAX_PRINT_CHARS]
 
-    def _default_printer(text: str) -> None:
+    def _capture(text: str) -> None:
         if budget[0] > 0:
             out.append(text[: budget[0]])
-        budget[0] -= len(text)
+        budget[0] -= len(text) + 1
 
     env: dict[str, Any] = {
-        "__builtins__": make_builtins(printer or _default_printer, modules),
+        "__builtins__": make_builtins(_capture, modules),
         "__name__": "material_program",
     }
     try:
@@ -342,6 +341,7 @@ def run_program(checked: CheckedProgram, material: Any, modules: Mapping[str, An
         line = program_line(err.__traceback__)
         where = f" (line {line})" if line else ""
         raise ProgramRuntimeError(f"{type(err).__name__}: {err}{where}", line) from err
+    return "\n".join(out)
 
 
 def program_line(tb: Any) -> int | None:

@@ -55,16 +55,8 @@ def execute_program(material: Any, source: str, dialect: str,
     ctx = program_api.ProgramContext(material, dialect=dialect, group_loader=group_loader,
                                      max_nodes=max_nodes)
     mat_proxy, modules = program_api.make_environment(ctx)
-    printed: list[str] = []
-    budget = [20_000]
-
-    def _print(text: str) -> None:
-        if budget[0] > 0:
-            printed.append(text[: budget[0]])
-        budget[0] -= len(text) + 1
-
-    run_program(checked, mat_proxy, modules, printer=_print)
+    printed = run_program(checked, mat_proxy, modules)
     program_api.finalize(ctx)
     return ExecOutcome(notes=tuple(ctx.notes), node_count=len(material.node_tree.nodes),
-                       exec_s=time.perf_counter() - start, stdout="\n".join(printed),
+                       exec_s=time.perf_counter() - start, stdout=printed,
                        groups=tuple(ctx.groups_used))

@@ -89,7 +89,7 @@ class BlenderWorker:
         finally:
             self.cleanup()
 
-    def _new_material(self, name: str) -> Any:
+    def _new_material(self) -> Any:
         mat = self.bpy.data.materials.new(studio.MATERIAL_NAME)
         if mat.node_tree is None:
             mat.use_nodes = True
@@ -105,7 +105,7 @@ class BlenderWorker:
             self.fingerprint = studio.scene_fingerprint(self.bpy, self.scene)
         dialect = detect_dialect(req.source, req.dialect)
         base = {"request_id": req.request_id, "dialect": dialect, "worker_pid": os.getpid()}
-        material = self._new_material(req.name)
+        material = self._new_material()
         start = time.perf_counter()
         try:
             outcome = execute_program(material, req.source, dialect,

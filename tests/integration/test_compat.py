@@ -27,7 +27,7 @@ def worker(tmp_path_factory):
 @pytest.fixture
 def build(worker):
     def _build(*lines, dialect="3.3"):
-        material = worker._new_material("t")
+        material = worker._new_material()
         outcome = execute_program(material, program(*lines), dialect)
         return material.node_tree, outcome
 

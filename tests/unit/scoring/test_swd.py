@@ -140,12 +140,13 @@ def test_real_photo_crops_prefer_their_own_photo(protocol):
     """
     photos = _photos()
     metric = get_metric("texture-swd", ScoringConfig(size=256))
-    cache: dict[int, object] = {}
+    cache: dict[int, tuple[torch.Tensor, object]] = {}
 
     def describe(image: torch.Tensor) -> object:  # each distinct crop is described once
+        # the image is kept in the cache so its id cannot be reused by another tensor
         if id(image) not in cache:
-            cache[id(image)] = metric.describe(to_batch(image, 256))
-        return cache[id(image)]
+            cache[id(image)] = (image, metric.describe(to_batch(image, 256)))
+        return cache[id(image)][1]
 
     wins = total = 0
     for i in range(len(photos)):
