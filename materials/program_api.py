@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from typing import Any
 
 from matfarm.materials import compat
@@ -99,6 +100,70 @@ def finalize(ctx: ProgramContext) -> None:
             continue
         if shim.finalize is not None:
             shim.finalize(_Finalizer(ctx, proxy))
+
+
+@dataclass(frozen=True)
+class ProgramNode:
+    """One node as the program wrote it (3.3 terms in the 3.3 dialect), read before finalize."""
+
+    real: Any
+    """The real node it became."""
+    type: str
+    """The node type the program asked for."""
+    inputs: dict[str, Any]
+    """Unlinked input values by (3.3) identifier."""
+    attrs: dict[str, Any] | None
+    """(3.3) attribute values, ``None`` when the real node's attributes are the program's."""
+    input_ids: dict[str, str]
+    """Real input identifier -> program-level identifier."""
+    output_ids: dict[str, str]
+    """Real output identifier -> program-level identifier."""
+    held_links: tuple[tuple[Any, str], ...]
+    """Links into deferred inputs: (real source socket, program-level input identifier)."""
+
+
+def program_view(ctx: ProgramContext) -> list[ProgramNode]:
+    """The program's own nodes in the terms it used; call it before :func:`finalize`."""
+    out = []
+    for proxy in ctx.nodes:
+        if not proxy._alive():
+            continue
+        node, shim, layout = proxy._node, proxy._shim, proxy._layout
+        if shim is None:
+            ids_in = {s.identifier: s.identifier for s in node.inputs}
+            ids_out = {s.identifier: s.identifier for s in node.outputs}
+            inputs = {s.identifier: _plain(s.default_value) for s in node.inputs
+                      if not s.is_linked and hasattr(s, "default_value")}
+            out.append(ProgramNode(node, proxy._requested, inputs, None, ids_in, ids_out, ()))
+            continue
+        inputs, ids_in, held = {}, {}, []
+        for info in layout.inputs:
+            if info.identifier in proxy._deferred:
+                d = proxy._deferred[info.identifier]
+                if d._link is not None:
+                    held.append((d._link, info.identifier))
+                else:
+                    inputs[info.identifier] = d._value
+                continue
+            new_id = shim.inputs.get(info.identifier, info.identifier)
+            real = _find_socket(node.inputs, new_id) if new_id else None
+            if real is None:
+                if info.default is not None:
+                    inputs[info.identifier] = proxy._dropped.get(info.identifier, info.default)
+                continue
+            ids_in[real.identifier] = info.identifier
+            if not real.is_linked and hasattr(real, "default_value") and info.default is not None:
+                inputs[info.identifier] = compat.convert_value(
+                    _plain(real.default_value), real.bl_idname, info.type)
+        ids_out = {}
+        for info in layout.outputs:
+            new_id = shim.outputs.get(info.identifier, info.identifier)
+            real = _find_socket(node.outputs, new_id)
+            if real is not None:
+                ids_out[real.identifier] = info.identifier
+        out.append(ProgramNode(node, proxy._requested, inputs, dict(proxy._attrs33), ids_in,
+                               ids_out, tuple(held)))
+    return out
 
 
 class _Opaque:
@@ -429,7 +494,7 @@ class NodeProxy:
     """A node the program created (or found in its own tree)."""
 
     __slots__ = ("_ctx", "_node", "_shim", "_layout", "_deferred", "_attrs33", "_requested",
-                 "_touched")
+                 "_touched", "_dropped")
 
     def __init__(self, ctx: ProgramContext, node: Any, shim: compat.NodeShim | None,
                  requested: str | None = None) -> None:
@@ -442,6 +507,7 @@ class NodeProxy:
         object.__setattr__(self, "_attrs33", {})
         object.__setattr__(self, "_requested", requested or node.bl_idname)
         object.__setattr__(self, "_touched", set())
+        object.__setattr__(self, "_dropped", {})
 
     # -- 3.3 set-up -------------------------------------------------------------------------
     def _materialise_33(self) -> None:
@@ -804,6 +870,8 @@ class DroppedSocket(_Opaque):
 
     @default_value.setter
     def default_value(self, value: Any) -> None:
+        if self._input:  # kept for the program-level record (program_view)
+            self._owner._dropped[self._info.identifier] = _plain(value)
         self._owner._ctx.note(f"value for removed socket {self._label} dropped")
 
     @property

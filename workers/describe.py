@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from matfarm.materials.compat import layouts_33
 from matfarm.materials.graph import CurveMap, GraphLink, GraphNode, MaterialGraph, Ramp, RampStop
+from matfarm.materials.program_api import ProgramContext, program_view
 
 # Node properties that are editor state or datablock pointers, not material parameters.
 UI_PROPS = frozenset({
@@ -84,3 +86,45 @@ def describe_tree(bpy: Any, tree: Any) -> MaterialGraph:
     links.sort(key=lambda x: x[0])
     version = ".".join(str(v) for v in bpy.app.version)
     return MaterialGraph(nodes=nodes, links=[lk for _, lk in links], blender=version)
+
+
+def describe_program(bpy: Any, ctx: ProgramContext) -> MaterialGraph:
+    """The graph as the program wrote it (3.3 node types, identifiers and values in the 3.3
+    dialect), read before the deferred conversions; nodes the conversions add are not in it."""
+    views = program_view(ctx)
+    by_name = {v.real.name: v for v in views}
+    nodes = []
+    for v in views:
+        real = _node(v.real)
+        nodes.append(GraphNode(name=real.name, type=v.type, inputs=v.inputs,
+                               outputs=real.outputs,
+                               attrs=real.attrs if v.attrs is None else v.attrs,
+                               ramp=real.ramp, curves=real.curves, group=real.group,
+                               label=real.label))
+    pending = []
+    for lk in ctx.tree.links:
+        src, dst = by_name.get(lk.from_node.name), by_name.get(lk.to_node.name)
+        if src is None or dst is None or lk.is_muted:
+            continue
+        out_id = src.output_ids.get(lk.from_socket.identifier)
+        in_id = dst.input_ids.get(lk.to_socket.identifier)
+        if out_id is not None and in_id is not None:
+            pending.append((lk.from_node.name, out_id, dst, in_id))
+    for v in views:
+        for socket, in_id in v.held_links:
+            src = by_name.get(socket.node.name)
+            out_id = src.output_ids.get(socket.identifier) if src is not None else None
+            if out_id is not None:
+                pending.append((socket.node.name, out_id, v, in_id))
+    order = {v.real.name: i for i, v in enumerate(views)}
+    links = []
+    for from_node, out_id, dst, in_id in pending:
+        layout = layouts_33().get(dst.type) if dst.attrs is not None else None
+        ids = [s.identifier for s in (layout.inputs if layout else dst.real.inputs)]
+        pos = ids.index(in_id) if in_id in ids else len(ids)
+        links.append(((order[dst.real.name], pos), GraphLink(
+            from_node=from_node, from_socket=out_id, to_node=dst.real.name, to_socket=in_id)))
+    links.sort(key=lambda x: x[0])
+    return MaterialGraph(nodes=nodes, links=[lk for _, lk in links],
+                         blender="3.3" if ctx.dialect == "3.3" else
+                         ".".join(str(v) for v in bpy.app.version))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -42,13 +43,19 @@ class ExecOutcome:
     """What the program printed (truncated)."""
     groups: tuple[str, ...]
     """Node groups the program used."""
+    record: Any = None
+    """What ``before_finalize`` returned (the program-level graph, when asked for)."""
 
 
 def execute_program(material: Any, source: str, dialect: str,
-                    group_loader: Any = None, max_nodes: int = 256) -> ExecOutcome:
+                    group_loader: Any = None, max_nodes: int = 256,
+                    before_finalize: Callable[[program_api.ProgramContext], Any] | None = None,
+                    ) -> ExecOutcome:
     """Check ``source``, run it against ``material`` (already emptied) and finalize compat.
 
-    Raises the sandbox's PolicyViolation / ProgramSyntaxError / ProgramRuntimeError.
+    ``before_finalize(ctx)`` sees the tree as the program left it, before the deferred 3.3
+    conversions. Raises the sandbox's PolicyViolation / ProgramSyntaxError /
+    ProgramRuntimeError.
     """
     start = time.perf_counter()
     checked = check_program(source)
@@ -56,7 +63,8 @@ def execute_program(material: Any, source: str, dialect: str,
                                      max_nodes=max_nodes)
     mat_proxy, modules = program_api.make_environment(ctx)
     printed = run_program(checked, mat_proxy, modules)
+    record = before_finalize(ctx) if before_finalize is not None else None
     program_api.finalize(ctx)
     return ExecOutcome(notes=tuple(ctx.notes), node_count=len(material.node_tree.nodes),
                        exec_s=time.perf_counter() - start, stdout=printed,
-                       groups=tuple(ctx.groups_used))
+                       groups=tuple(ctx.groups_used), record=record)

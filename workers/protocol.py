@@ -98,6 +98,8 @@ class RenderResult(msgspec.Struct, frozen=True, kw_only=True):
     """What the program printed (truncated)."""
     graph: MaterialGraph | None = None
     """The node graph the program built, when the request asked for it."""
+    program_graph: MaterialGraph | None = None
+    """With ``describe`` in the 3.3 dialect: the graph in the program's own (3.3) terms."""
 
     def summary(self) -> dict[str, Any]:
         """The result without binary payloads, for JSON lines and logs."""
@@ -105,6 +107,7 @@ class RenderResult(msgspec.Struct, frozen=True, kw_only=True):
         out.pop("jpeg")
         out.pop("blend")
         out.pop("graph")
+        out.pop("program_graph")
         out["compat"] = list(self.compat)
         return out
 

@@ -17,7 +17,7 @@ from typing import Any
 
 from matfarm.materials.sandbox import PolicyViolation, ProgramRuntimeError, ProgramSyntaxError
 from matfarm.workers import studio
-from matfarm.workers.describe import describe_tree
+from matfarm.workers.describe import describe_program, describe_tree
 from matfarm.workers.execute import detect_dialect, execute_program
 from matfarm.workers.export import export_blend
 from matfarm.workers.groups import NodeGroupLibrary
@@ -108,9 +108,11 @@ class BlenderWorker:
         material = self._new_material()
         start = time.perf_counter()
         try:
+            record = (lambda ctx: describe_program(self.bpy, ctx)) \
+                if req.describe and dialect == "3.3" else None
             outcome = execute_program(material, req.source, dialect,
                                       group_loader=lambda n: self.groups.load(self.bpy, n),
-                                      max_nodes=self.max_nodes)
+                                      max_nodes=self.max_nodes, before_finalize=record)
         except (PolicyViolation, ProgramSyntaxError, ProgramRuntimeError) as err:
             kind = {PolicyViolation: "policy", ProgramSyntaxError: "syntax"}.get(
                 type(err), "runtime")
@@ -122,6 +124,7 @@ class BlenderWorker:
                       exec_s=outcome.exec_s, stdout=outcome.stdout)
         if req.describe:
             common["graph"] = describe_tree(self.bpy, material.node_tree)
+            common["program_graph"] = outcome.record
         if studio.scene_fingerprint(self.bpy, self.scene) != self.fingerprint:
             self._build(self.settings)
             return RenderResult(valid=False, error_kind="policy", rss_mb=rss_mb(),

@@ -7,8 +7,8 @@ Run it in each Blender whose layouts matfarm needs:
     .venv/bin/python materials/data/dump_node_layouts.py OUT.json      # bpy from PyPI
 
 The output maps every creatable shader node type to its inputs and outputs in order
-(identifier, name, socket type, default value, soft range) and its own RNA properties
-(type, default, enum items, soft range). ``materials/data/nodes-3.4.1.json`` (Debian's Blender
+(identifier, name, socket type, default value, soft range, whether the value is hidden) and
+its own RNA properties (type, default, enum items, soft and hard range). ``materials/data/nodes-3.4.1.json`` (Debian's Blender
 3.4.1, the 3.3 layouts) and ``materials/data/nodes-5.0.1.json`` were made with it.
 """
 
@@ -44,6 +44,8 @@ def _socket(sock):
         prop = sock.bl_rna.properties.get("default_value")
         if prop is not None and prop.type in {"FLOAT", "INT"}:
             entry["soft_min"], entry["soft_max"] = prop.soft_min, prop.soft_max
+    if getattr(sock, "hide_value", False):
+        entry["hide_value"] = True  # an implicit input (coordinates, normal): value unused
     if not sock.enabled:
         entry["enabled"] = False
     return entry
@@ -60,6 +62,7 @@ def _prop(node, prop):
         entry["default"] = _plain(getattr(node, prop.identifier))
         if prop.type in {"INT", "FLOAT"}:
             entry["soft_min"], entry["soft_max"] = prop.soft_min, prop.soft_max
+            entry["hard_min"], entry["hard_max"] = prop.hard_min, prop.hard_max
     return entry
 
 
