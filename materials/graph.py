@@ -8,6 +8,7 @@ value object in plain Python. Sockets are keyed by identifier, values are plain 
 
 from __future__ import annotations
 
+import re
 from typing import Union
 
 import msgspec
@@ -113,3 +114,22 @@ class MaterialGraph(msgspec.Struct, frozen=True):
         if out is not None:
             visit(out.name)
         return [self.node(n) for n in order] + [n for n in self.nodes if n.name not in order]
+
+    def canonical_names(self) -> dict[str, str]:
+        """Node name -> the name it gets when the graph is rebuilt in DFS order.
+
+        Blender names new nodes ``Base``, ``Base.001``... in creation order; transpiled
+        programs create nodes in DFS order from the output, so these names are the same for a
+        program, its transpiled form and every mutation of it (parameter ids use them).
+        """
+        seen: dict[str, int] = {}
+        out = {}
+        for node in self.reachable_order():
+            base = _SUFFIX.sub("", node.name)
+            n = seen.get(base, 0)
+            seen[base] = n + 1
+            out[node.name] = base if n == 0 else f"{base}.{n:03d}"
+        return out
+
+
+_SUFFIX = re.compile(r"\.\d{3,}$")

@@ -12,6 +12,7 @@
 | ``TORCH_HOME`` | torch hub root (``XDG_CACHE_HOME/torch`` if unset) | ``~/.cache/torch`` |
 | ``MATFARM_CLIP_MODEL`` | Hugging Face id of the CLIP model | ``openai/clip-vit-base-patch32`` |
 | ``MATFARM_CLIP_DIR`` | local folder of a saved CLIP model | HF cache |
+| ``MATFARM_TOKENIZER`` | local folder of the LLaMA 3 tokenizer (token budget) | estimate |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
 
@@ -49,6 +50,8 @@ class Settings:
     """Local folder of a saved CLIP model; ``None``: look ``clip_model`` up in ``hf_cache``."""
     hf_cache: str | None = None
     """Hugging Face hub cache folder; ``None``: transformers' default."""
+    tokenizer: str | None = None
+    """Local folder of the LLaMA 3 tokenizer for token budgets; ``None``: the estimate."""
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -74,6 +77,7 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         torch_home=_torch_home(env),
         clip_model=env.get("MATFARM_CLIP_MODEL") or "openai/clip-vit-base-patch32",
         clip_dir=env.get("MATFARM_CLIP_DIR") or None,
+        tokenizer=env.get("MATFARM_TOKENIZER") or None,
         hf_cache=_hf_cache(env),
     )
 
