@@ -115,6 +115,31 @@ class MaterialGraph(msgspec.Struct, frozen=True):
             visit(out.name)
         return [self.node(n) for n in order] + [n for n in self.nodes if n.name not in order]
 
+    def without_reroutes(self) -> MaterialGraph:
+        """The graph with frames dropped and reroutes bypassed (links reconnected)."""
+        reroutes = {n.name for n in self.nodes if n.type == "NodeReroute"}
+        frames = {n.name for n in self.nodes if n.type == "NodeFrame"}
+        if not reroutes and not frames:
+            return self
+        feed = {lk.to_node: lk for lk in self.links if lk.to_node in reroutes}
+
+        def source(lk: GraphLink, depth: int = 0) -> GraphLink | None:
+            if lk.from_node not in reroutes:
+                return lk
+            up = feed.get(lk.from_node)
+            return None if up is None or depth > len(reroutes) else source(up, depth + 1)
+
+        links = []
+        for lk in self.links:
+            if lk.to_node in reroutes:
+                continue
+            src = source(lk)
+            if src is not None:
+                links.append(GraphLink(from_node=src.from_node, from_socket=src.from_socket,
+                                       to_node=lk.to_node, to_socket=lk.to_socket))
+        nodes = [n for n in self.nodes if n.name not in reroutes | frames]
+        return MaterialGraph(nodes=nodes, links=links, blender=self.blender)
+
     def canonical_names(self) -> dict[str, str]:
         """Node name -> the name it gets when the graph is rebuilt in DFS order.
 

@@ -269,7 +269,8 @@ def _apply_node(node: GraphNode, changes: list[tuple[Param, Any]]) -> GraphNode:
     if ramp is not None:  # Blender keeps stops sorted by position
         stops.sort(key=lambda s: s.position)
         ramp = Ramp(stops=stops, **ramp_fields)
-    if curves is not None:
-        curves = CurveMap(use_clip=use_clip, curves=points)
+    if curves is not None:  # and curve points by x
+        curves = CurveMap(use_clip=use_clip, curves=[sorted(c, key=lambda pt: pt[0])
+                                                     for c in points])
     return msgspec.structs.replace(node, inputs=inputs, outputs=outputs, attrs=attrs, ramp=ramp,
                                    curves=curves)

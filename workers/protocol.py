@@ -57,6 +57,11 @@ class RenderRequest(msgspec.Struct, frozen=True, kw_only=True, tag=True):
     """Also return the material (and its node groups) as a ``.blend`` file."""
     asset: AssetInfo | None = None
     """With ``export_blend``: mark the material as an asset with our render as its preview."""
+    blend_file: bytes = b""
+    """Instead of running ``source``: take a material from this ``.blend`` file (appended,
+    never linked; no scripts run) and describe (and, with ``render``, render) it."""
+    material: str | None = None
+    """With ``blend_file``: the material's name (default: the first by name)."""
     describe: bool = False
     """Also return the material's node graph (for parameter spaces and transpiling)."""
 

@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from matfarm.materials.program_api import DENIED_NODE_TYPES
 from matfarm.materials.sandbox import PolicyViolation, ProgramRuntimeError, ProgramSyntaxError
 from matfarm.workers import studio
 from matfarm.workers.describe import describe_program, describe_tree
@@ -103,6 +104,8 @@ class BlenderWorker:
             studio.apply_render_settings(self.bpy, self.scene, req.settings)
             self.settings = req.settings
             self.fingerprint = studio.scene_fingerprint(self.bpy, self.scene)
+        if req.blend_file:
+            return self._from_blend(req)
         dialect = detect_dialect(req.source, req.dialect)
         base = {"request_id": req.request_id, "dialect": dialect, "worker_pid": os.getpid()}
         material = self._new_material()
@@ -139,6 +142,46 @@ class BlenderWorker:
                             reason=verdict.reason, jpeg=jpeg, jpeg_bytes=verdict.jpeg_bytes,
                             render_s=render_s,
                             blend=blend, rss_mb=rss_mb(), **common)
+
+    def _from_blend(self, req: RenderRequest) -> RenderResult:
+        """Append one material from a .blend file, check its nodes, describe and render it."""
+        base = {"request_id": req.request_id, "dialect": "5.0", "worker_pid": os.getpid()}
+        start = time.perf_counter()
+        path = self.workdir / "input.blend"
+        path.write_bytes(req.blend_file)
+        try:
+            with self.bpy.data.libraries.load(str(path), link=False) as (src, dst):
+                names = sorted(src.materials)
+                name = req.material or (names[0] if names else None)
+                if name not in names:
+                    raise LookupError(f"no material {name!r} in the .blend file"
+                                      f" (materials: {', '.join(names) or 'none'})")
+                dst.materials = [name]
+        except (OSError, RuntimeError, LookupError) as err:
+            return self._fail(base, "runtime", str(err), None, start)
+        finally:
+            path.unlink(missing_ok=True)
+        material = dst.materials[0]
+        if material is None or material.node_tree is None:
+            return self._fail(base, "runtime", f"material {name!r} has no node tree", None, start)
+        denied = sorted({n.bl_idname for n in material.node_tree.nodes
+                         if n.bl_idname in DENIED_NODE_TYPES})
+        if denied:
+            return self._fail(base, "policy", "node types not allowed: " + ", ".join(
+                f"{t} ({DENIED_NODE_TYPES[t]})" for t in denied), None, start)
+        common = dict(base, node_count=len(material.node_tree.nodes),
+                      exec_s=time.perf_counter() - start,
+                      graph=describe_tree(self.bpy, material.node_tree))
+        if not req.render:
+            return RenderResult(valid=True, rss_mb=rss_mb(), **common)
+        self.plane.data.materials.clear()
+        self.plane.data.materials.append(material)
+        jpeg, render_s = self._render()
+        verdict = judge(jpeg)
+        return RenderResult(valid=verdict.valid,
+                            error_kind=None if verdict.valid else "degenerate",
+                            reason=verdict.reason, jpeg=jpeg, jpeg_bytes=verdict.jpeg_bytes,
+                            render_s=render_s, rss_mb=rss_mb(), **common)
 
     def _fail(self, base: dict, kind: str, reason: str, line: int | None,
               start: float) -> RenderResult:
