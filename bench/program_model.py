@@ -10,7 +10,7 @@ For every library material and 3.3 corpus program (or the programs given):
 
 Prints one JSON line per program, then totals.
 
-    .venv/bin/python bench/program_model.py [--variants 2] [--seed 0] [PROGRAM.py...]
+    .venv/bin/python bench/program_model.py [--variants 2] [--seed 0] [--every 1] [PROGRAM.py...]
 """
 
 from __future__ import annotations
@@ -45,9 +45,11 @@ def main() -> None:
     ap.add_argument("programs", nargs="*", type=Path)
     ap.add_argument("--variants", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--every", type=int, default=1, help="take every n-th program")
     args = ap.parse_args()
     programs = args.programs or ([e.path for e in entries()]
                                  + sorted((ROOT / "tests/corpus/compat33").glob("*.py")))
+    programs = programs[::args.every]
     totals = {"aug": [0, 0], "mcmc": [0, 0]}
     corr = []
     with Supervisor(WorkerSettings()) as sup:

@@ -13,6 +13,8 @@
 | ``MATFARM_CLIP_MODEL`` | Hugging Face id of the CLIP model | ``openai/clip-vit-base-patch32`` |
 | ``MATFARM_CLIP_DIR`` | local folder of a saved CLIP model | HF cache |
 | ``MATFARM_TOKENIZER`` | local folder of the LLaMA 3 tokenizer (token budget) | estimate |
+| ``MATFARM_CACHE_DIR`` | cache of library renders and graphs | ``~/.cache/matfarm`` |
+| ``MATFARM_RAY_ADDRESS`` | existing Ray cluster to use (``host:port``) | embedded local Ray |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
 
@@ -52,6 +54,10 @@ class Settings:
     """Hugging Face hub cache folder; ``None``: transformers' default."""
     tokenizer: str | None = None
     """Local folder of the LLaMA 3 tokenizer for token budgets; ``None``: the estimate."""
+    cache_dir: str = "~/.cache/matfarm"
+    """Cache of library renders and graphs (content-addressed)."""
+    ray_address: str | None = None
+    """Existing Ray cluster; ``None``: an embedded local Ray."""
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -78,6 +84,8 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         clip_model=env.get("MATFARM_CLIP_MODEL") or "openai/clip-vit-base-patch32",
         clip_dir=env.get("MATFARM_CLIP_DIR") or None,
         tokenizer=env.get("MATFARM_TOKENIZER") or None,
+        cache_dir=env.get("MATFARM_CACHE_DIR") or "~/.cache/matfarm",
+        ray_address=env.get("MATFARM_RAY_ADDRESS") or None,
         hf_cache=_hf_cache(env),
     )
 

@@ -17,7 +17,8 @@ from matfarm.materials.graph import MaterialGraph
 from matfarm.workers.studio import RenderSettings
 
 SCHEMA_VERSION = 1
-ErrorKind = Literal["policy", "syntax", "runtime", "timeout", "crash", "degenerate"]
+ErrorKind = Literal["policy", "syntax", "runtime", "timeout", "crash", "degenerate",
+                    "cancelled"]
 Dialect = Literal["auto", "3.3", "5.0"]
 _FRAME = struct.Struct("!I")
 MAX_FRAME_BYTES = 512 * 1024 * 1024
@@ -159,6 +160,11 @@ def _read_exact(stream: BinaryIO, size: int) -> bytes | None:
         chunks.append(chunk)
         left -= len(chunk)
     return b"".join(chunks)
+
+
+def encode(message: Any) -> bytes:
+    """One message as msgpack bytes (for Ray and other transports)."""
+    return _encoder.encode(message)
 
 
 def decode(payload: bytes, kind: Any) -> Any:

@@ -68,6 +68,7 @@ class Supervisor:
         self.workdir = Path(self._tmp.name)
         self.proc: subprocess.Popen | None = None
         self._tx: Any = None
+        self._aborted = False
         self._rx: Any = None
         self.served_by_child = 0
         self.starts = 0
@@ -145,6 +146,7 @@ class Supervisor:
     # -- requests ----------------------------------------------------------------------------
     def render(self, req: RenderRequest) -> RenderResult:
         """Serve ``req`` in the child; timeouts and crashes come back as results."""
+        self._aborted = False
         self.start()
         started = time.monotonic()
         try:
@@ -165,7 +167,20 @@ class Supervisor:
         kind, reason = payload
         return self._lost(req, kind, reason)
 
+    def abort(self) -> bool:
+        """Kill the child's current request from another thread (its render returns
+        ``cancelled``); False when no child runs."""
+        proc = self.proc
+        if proc is None or proc.poll() is not None:
+            return False
+        self._aborted = True
+        proc.kill()
+        return True
+
     def _lost(self, req: RenderRequest, kind: str, reason: str) -> RenderResult:
+        if self._aborted:
+            kind, reason = "cancelled", "the request was cancelled and its render stopped"
+        self._aborted = False
         pid = self.proc.pid if self.proc else 0
         self._kill()
         self._reap()

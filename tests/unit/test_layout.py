@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PACKAGES = ["matfarm", "materials", "workers", "scoring"]
+PACKAGES = ["matfarm", "materials", "workers", "scoring", "cluster", "actors", "samplers", "jobs"]
 LAYERS = ["materials", "workers", "actors", "jobs", "api"]  # each may import only leftwards
 
 
@@ -49,6 +49,26 @@ def test_imports_flow_one_way():
             parts = mod.split(".")
             if parts[0] == "matfarm" and len(parts) > 1 and parts[1] in LAYERS:
                 assert LAYERS.index(parts[1]) <= LAYERS.index(top), f"{path} imports {mod}"
+
+
+def test_ray_is_initialised_only_in_cluster_connect():
+    for path, tree in _sources():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Attribute) and node.attr in {"init", "shutdown"} \
+                    and isinstance(node.value, ast.Name) and node.value.id == "ray":
+                assert path.relative_to(ROOT).as_posix() == "cluster/connect.py", \
+                    f"{path}:{node.lineno} calls ray.{node.attr}"
+
+
+def test_leaves_do_not_import_the_farm():
+    for path, tree in _sources():
+        top = path.relative_to(ROOT).parts[0]
+        if top not in ("scoring", "samplers", "cluster"):
+            continue
+        for mod in _imports(tree):
+            parts = mod.split(".")
+            assert not (parts[0] == "matfarm" and len(parts) > 1
+                        and parts[1] in ("actors", "jobs", "api")), f"{path} imports {mod}"
 
 
 def test_one_exec_site():

@@ -1,0 +1,128 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Job spec and the ``result.json`` schema (``RESULT_SCHEMA_VERSION``; docs/result-schema.md)."""
+
+from __future__ import annotations
+
+import msgspec
+
+from matfarm.errors import InputError
+
+RESULT_SCHEMA_VERSION = 1
+SPEC_SCHEMA_VERSION = 1
+
+
+class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
+    """Everything that decides a job's result (timings aside)."""
+
+    schema_version: int = SPEC_SCHEMA_VERSION
+    n: int = 50
+    """Most candidates tried (the paper's N)."""
+    k: int = 20
+    """Stop after this many valid candidates (the paper's K)."""
+    mcmc_iters: int = 200
+    """MCMC budget in rendered proposals (0: no refinement)."""
+    mcmc_chains: int = 1
+    """Independent chains (C)."""
+    mcmc_batch: int = 1
+    """Proposals per chain per step, rendered in parallel; the best goes to the test (B)."""
+    p_acc: float = 0.05
+    """Probability of accepting a proposal that is not better."""
+    sampler: str = "library"
+    metric: str = "auto"
+    """Selection metric; ``auto``: ``style`` when VGG19 weights are present, else
+    ``texture-swd`` (the chosen name is recorded in the result)."""
+    preset: str = "default"
+    """Render preset (``workers.studio.PRESETS``)."""
+    seed: int = 0
+    library_top: int = 5
+    """Library sampler: how many nearest materials to vary."""
+
+    def check(self) -> JobSpec:
+        """Raise InputError for values out of bounds; returns self."""
+        from matfarm.workers.studio import PRESETS
+
+        rules = [(1 <= self.n <= 10000, "n must be 1..10000"),
+                 (1 <= self.k <= self.n, "k must be 1..n"),
+                 (0 <= self.mcmc_iters <= 100000, "mcmc_iters must be 0..100000"),
+                 (1 <= self.mcmc_chains <= 64, "mcmc_chains must be 1..64"),
+                 (1 <= self.mcmc_batch <= 64, "mcmc_batch must be 1..64"),
+                 (0.0 <= self.p_acc <= 1.0, "p_acc must be in [0, 1]"),
+                 (self.preset in PRESETS, f"preset must be one of {sorted(PRESETS)}"),
+                 (1 <= self.library_top <= 100, "library_top must be 1..100")]
+        for ok, message in rules:
+            if not ok:
+                raise InputError(message)
+        return self
+
+
+class CandidateRecord(msgspec.Struct, frozen=True, kw_only=True):
+    """One tried candidate (sample order)."""
+
+    index: int
+    origin: str
+    valid: bool
+    error_kind: str | None = None
+    reason: str = ""
+    jpeg_bytes: int = 0
+    loss: float | None = None
+    """Selection-metric loss (valid candidates only)."""
+    exec_s: float = 0.0
+    render_s: float = 0.0
+
+
+class Proposal(msgspec.Struct, frozen=True, kw_only=True):
+    """One rendered MCMC proposal."""
+
+    index: int
+    """Budget position: ((step * chains) + chain) * batch + slot."""
+    chain: int
+    step: int
+    slot: int
+    valid: bool
+    loss: float | None
+    changed: list[str]
+    """Parameter ids the proposal changed."""
+    chosen: bool
+    """Best of its chain's batch (the one that went to the acceptance test)."""
+    accepted: bool
+    current_loss: float
+    """The chain's loss after this step's test."""
+    render_s: float = 0.0
+
+
+class Best(msgspec.Struct, frozen=True, kw_only=True):
+    """The material the job returns."""
+
+    loss: float
+    origin: str
+    """``candidate:<i>`` or ``mcmc:<proposal index>``."""
+    selected_loss: float
+    """Loss of the selected candidate before MCMC."""
+    improvement: float
+    """1 - loss / selected_loss (0 when MCMC found nothing better)."""
+    vlmaterial_approximations: list[str] = []
+
+
+class JobResult(msgspec.Struct, frozen=True, kw_only=True):
+    """``result.json``."""
+
+    schema_version: int = RESULT_SCHEMA_VERSION
+    input: str
+    spec: JobSpec
+    metric: str
+    render_settings: dict
+    n: int
+    """Candidates counted: index of the K-th valid one + 1, or the number tried."""
+    k: int
+    """Valid candidates among those n."""
+    correctness: float
+    """k / n."""
+    candidates: list[CandidateRecord]
+    selected: int | None
+    """Index of the selected candidate (lowest loss), None when none was valid."""
+    mcmc: list[Proposal]
+    best: Best | None
+    timings: dict[str, float]
+    """Seconds per stage (``library_index``, ``sampling``, ``mcmc``, ``export``, ``total``)."""
+    workers: int
+    matfarm_version: str

@@ -1,0 +1,246 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""One job, end to end: N/K sampling with validation in flight, selection, MCMC, outputs.
+
+The stages are plain async functions over a render pool and a scorer, so a job runs the same
+on Ray actors (``actors.pool.RayRenderPool``, ``actors.scorer.RayScorer``) and in one process
+(``LocalRenderPool``, ``LocalScorer``).
+
+Accounting is sequential although execution is not: results are ordered by sample index,
+``n`` is the index of the K-th valid candidate + 1 (or the number tried), ``k`` the valid ones
+among them, correctness k/n; surplus in-flight renders are cancelled and discarded. MCMC is
+Algorithm 1 of the paper with C chains and B proposals per chain per step rendered together
+(C = B = 1 is the paper exactly); proposal (chain c, step t, slot b) draws from a generator
+seeded (seed, c, t, b) and each chain's acceptance coin from its own generator, so the result
+depends on the seed only, not on which worker finished first.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from matfarm.actors.pool import RenderPool
+from matfarm.jobs.models import CandidateRecord, JobSpec, Proposal
+from matfarm.materials.graph import MaterialGraph
+from matfarm.materials.mutate import MCMC, MutationError, mutate
+from matfarm.materials.transpile import to_named
+from matfarm.samplers.base import Sampler, SampleRequest
+from matfarm.workers.protocol import RenderRequest, RenderResult
+from matfarm.workers.studio import RenderSettings
+
+log = logging.getLogger(__name__)
+Progress = Callable[[str, dict[str, Any]], None]
+
+
+def _quiet(stage: str, info: dict[str, Any]) -> None:
+    """Default progress callback: nothing."""
+
+
+@dataclass
+class Tried:
+    """A finished candidate."""
+
+    record: CandidateRecord
+    source: str
+    result: RenderResult
+
+
+@dataclass
+class Sampling:
+    """What the sampling stage produced (sample order, surplus dropped)."""
+
+    tried: list[Tried]
+    n: int
+    k: int
+    selected: int | None
+    wall_s: float = 0.0
+    sampler_s: float = 0.0
+    """Time spent waiting for the sampler."""
+    render_s: float = 0.0
+    """Summed render time of the counted candidates."""
+
+    @property
+    def correctness(self) -> float:
+        """k / n."""
+        return self.k / self.n if self.n else 0.0
+
+
+def _request(source: str, settings: RenderSettings, name: str) -> RenderRequest:
+    return RenderRequest(request_id=uuid.uuid4().hex, source=source, name=name,
+                         settings=settings, describe=True)
+
+
+def _bound(done: dict[int, Tried], k: int) -> int | None:
+    """The index of the K-th valid finished candidate: nothing after it can count."""
+    valid = sorted(i for i, t in done.items() if t.record.valid)
+    return valid[k - 1] if len(valid) >= k else None
+
+
+def _prefix(done: dict[int, Tried], k: int) -> tuple[int, int, bool]:
+    """(n, valid count, reached K) over the finished prefix 0, 1, 2, ..."""
+    i = valid = 0
+    while i in done:
+        valid += done[i].record.valid
+        i += 1
+        if valid == k:
+            return i, valid, True
+    return i, valid, False
+
+
+async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
+                       pool: RenderPool, scorer: Any, settings: RenderSettings,
+                       progress: Progress = _quiet) -> Sampling:
+    """Stream candidates into the pool until K valid (in sample order) or N tried."""
+    start = time.monotonic()
+    stream = sampler.stream(request)
+    sources: dict[int, tuple[str, str]] = {}
+    done: dict[int, Tried] = {}
+    in_flight: set[int] = set()
+    limit = max(2, 2 * pool.size)
+    exhausted, reached, produced, sampler_s = False, False, 0, 0.0
+    try:
+        while True:
+            bound = _bound(done, spec.k)
+            while not exhausted and not reached and len(in_flight) < limit \
+                    and (bound is None or produced <= bound):
+                t0 = time.monotonic()
+                try:
+                    cand = await anext(stream)
+                except StopAsyncIteration:
+                    exhausted = True
+                    break
+                finally:
+                    sampler_s += time.monotonic() - t0
+                produced += 1
+                sources[cand.index] = (cand.source, cand.origin)
+                if cand.rejected is not None:
+                    done[cand.index] = Tried(CandidateRecord(
+                        index=cand.index, origin=cand.origin, valid=False,
+                        error_kind="policy", reason=cand.rejected), cand.source,
+                        RenderResult(request_id="", valid=False, error_kind="policy"))
+                    continue
+                pool.submit(("cand", cand.index),
+                            _request(cand.source, settings, f"candidate {cand.index}"))
+                in_flight.add(cand.index)
+            n, valid, reached = _prefix(done, spec.k)
+            if bound is not None:
+                surplus = {i for i in in_flight if i > bound}
+                pool.cancel(("cand", i) for i in surplus)
+                in_flight -= surplus
+            if not in_flight:
+                break
+            (_, index), res = await pool.next()
+            in_flight.discard(index)
+            source, origin = sources[index]
+            loss = (await scorer.losses([res.jpeg]))[0] if res.valid else None
+            done[index] = Tried(CandidateRecord(
+                index=index, origin=origin, valid=res.valid, error_kind=res.error_kind,
+                reason=res.reason, jpeg_bytes=res.jpeg_bytes, loss=loss, exec_s=res.exec_s,
+                render_s=res.render_s), source, res)
+            n, valid, _ = _prefix(done, spec.k)
+            progress("sampling", {"tried": len(done), "valid": sum(
+                t.record.valid for t in done.values()), "n": n, "k": valid,
+                "k_target": spec.k, "n_max": spec.n})
+    finally:
+        await stream.aclose()
+    n, k, _ = _prefix(done, spec.k)
+    tried = [done[i] for i in range(n)]
+    valid = [t for t in tried if t.record.valid]
+    selected = min(valid, key=lambda t: (t.record.loss, t.record.index)).record.index \
+        if valid else None
+    return Sampling(tried=tried, n=n, k=k, selected=selected,
+                    wall_s=time.monotonic() - start, sampler_s=sampler_s,
+                    render_s=sum(t.record.render_s for t in tried))
+
+
+@dataclass
+class Chain:
+    """One MCMC chain's state."""
+
+    graph: MaterialGraph
+    loss: float
+    accept_rng: np.random.Generator
+
+
+@dataclass
+class Refinement:
+    """What MCMC produced."""
+
+    proposals: list[Proposal] = field(default_factory=list)
+    best_graph: MaterialGraph | None = None
+    best_loss: float = math.inf
+    best_jpeg: bytes = b""
+    best_origin: str = ""
+    wall_s: float = 0.0
+
+
+async def mcmc_stage(spec: JobSpec, graph: MaterialGraph, loss: float, jpeg: bytes,
+                     pool: RenderPool, scorer: Any, settings: RenderSettings,
+                     progress: Progress = _quiet) -> Refinement:
+    """Refine ``graph`` (loss ``loss``) with ``spec.mcmc_iters`` rendered proposals."""
+    start = time.monotonic()
+    out = Refinement(best_graph=graph, best_loss=loss, best_jpeg=jpeg, best_origin="start")
+    c_n, b_n, budget = spec.mcmc_chains, spec.mcmc_batch, spec.mcmc_iters
+    chains = [Chain(graph, loss, np.random.default_rng([spec.seed, 2, c])) for c in range(c_n)]
+    steps = math.ceil(budget / (c_n * b_n)) if budget else 0
+    for t in range(steps):
+        batch: dict[int, tuple[int, int, MaterialGraph, list[str]]] = {}
+        for c, chain in enumerate(chains):
+            for b in range(b_n):
+                index = (t * c_n + c) * b_n + b
+                if index >= budget:
+                    continue
+                try:
+                    m = mutate(chain.graph, np.random.default_rng([spec.seed, 1, c, t, b]), MCMC)
+                except MutationError as err:
+                    log.warning("MCMC stopped: %s", err)
+                    out.wall_s = time.monotonic() - start
+                    return out
+                batch[index] = (c, b, m.graph, m.changed)
+                pool.submit(("mcmc", index), _request(to_named(m.graph), settings,
+                                                      f"proposal {index}"))
+        results: dict[int, RenderResult] = {}
+        for _ in range(len(batch)):
+            (_, index), res = await pool.next()
+            results[index] = res
+        order = sorted(batch)
+        valid = [i for i in order if results[i].valid]
+        losses = dict(zip(valid, await scorer.losses([results[i].jpeg for i in valid]),
+                          strict=True))
+        _step(out, chains, t, batch, results, losses, spec.p_acc)
+        progress("mcmc", {"done": len(out.proposals), "total": budget,
+                          "best_loss": out.best_loss, "start_loss": loss})
+    out.wall_s = time.monotonic() - start
+    return out
+
+
+def _step(out: Refinement, chains: list[Chain], t: int, batch: dict, results: dict,
+          losses: dict[int, float], p_acc: float) -> None:
+    """Acceptance test of every chain for step ``t``; records the proposals."""
+    for c, chain in enumerate(chains):
+        mine = [i for i in sorted(batch) if batch[i][0] == c]
+        if not mine:
+            continue
+        scored = [i for i in mine if i in losses]
+        chosen = min(scored, key=lambda i: (losses[i], i)) if scored else None
+        u = chain.accept_rng.uniform()
+        accepted = chosen is not None and (losses[chosen] < chain.loss or u < p_acc)
+        if accepted:
+            chain.graph, chain.loss = batch[chosen][2], losses[chosen]
+            if chain.loss < out.best_loss:
+                out.best_graph, out.best_loss = chain.graph, chain.loss
+                out.best_jpeg, out.best_origin = results[chosen].jpeg, f"mcmc:{chosen}"
+        for i in mine:
+            out.proposals.append(Proposal(
+                index=i, chain=c, step=t, slot=batch[i][1], valid=results[i].valid,
+                loss=losses.get(i), changed=batch[i][3], chosen=i == chosen,
+                accepted=accepted and i == chosen, current_loss=chain.loss,
+                render_s=results[i].render_s))
+

@@ -1,0 +1,163 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Run a whole job on a farm (a render pool and a scorer factory) and write its outputs.
+
+Output directory: ``input.jpg`` (the input as the pipeline saw it, 512x512), ``result.json``
+(:class:`~matfarm.jobs.models.JobResult`, docs/result-schema.md), ``best.py`` (named dialect),
+``best_vlmaterial.py``, ``best.jpg``, ``best.blend`` (the material marked as an asset with our
+render as its preview) and ``candidates/`` (every counted candidate's program and render).
+"""
+
+from __future__ import annotations
+
+import io
+import time
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import msgspec
+
+from matfarm import __version__
+from matfarm.actors.pool import RenderPool
+from matfarm.errors import InputError
+from matfarm.jobs.library_index import build_index
+from matfarm.jobs.models import Best, JobResult, JobSpec
+from matfarm.jobs.pipeline import Progress, Refinement, Sampling, _quiet, mcmc_stage, sample_stage
+from matfarm.materials.transpile import to_named, write_program
+from matfarm.samplers.base import SampleRequest
+from matfarm.samplers.library import LibrarySampler
+from matfarm.workers.protocol import AssetInfo, RenderRequest
+from matfarm.workers.studio import PRESETS, RenderSettings
+
+INPUT_SIZE = 512
+
+
+def prepare_input(path: Path) -> bytes:
+    """The input image centre-cropped to a square and resized to 512x512, as JPEG bytes.
+
+    Raises:
+        InputError: The file is missing, not an image, or too small to be a texture.
+    """
+    from PIL import Image
+
+    from matfarm.scoring.images import load_image, square_resize
+
+    image = load_image(path)
+    if min(image.shape[-2:]) < 32:
+        raise InputError(f"{path}: image is {image.shape[-1]}x{image.shape[-2]};"
+                         " at least 32x32 is needed")
+    square = square_resize(image[None], INPUT_SIZE)[0]
+    pixels = (square.permute(1, 2, 0).numpy() * 255.0 + 0.5).clip(0, 255).astype("uint8")
+    buf = io.BytesIO()
+    Image.fromarray(pixels).save(buf, "JPEG", quality=95)
+    return buf.getvalue()
+
+
+def choose_metric(name: str, cfg: Any = None) -> str:
+    """``auto`` -> ``style`` when its VGG19 weights are present, else ``texture-swd``."""
+    if name != "auto":
+        return name
+    from matfarm.scoring import availability
+
+    return "style" if availability("style", cfg).available else "texture-swd"
+
+
+@dataclass
+class Farm:
+    """What a job runs on."""
+
+    pool: RenderPool
+    make_scorer: Callable[[str, bytes], Any]
+    """(metric name, target JPEG) -> a scorer with ``name`` and ``await losses(jpegs)``."""
+    cache_dir: Path
+    render_settings: RenderSettings | None = None
+    """Settings to render with instead of the spec's preset (threads, device...)."""
+
+
+async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
+                  progress: Progress = _quiet) -> JobResult:
+    """Run the pipeline on ``image`` and write the output directory ``out``."""
+    spec.check()
+    t_start = time.monotonic()
+    target = prepare_input(image)
+    if spec.sampler != "library":
+        raise InputError(f"sampler {spec.sampler!r} is not available in this build"
+                         " (available: library)")
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "input.jpg").write_bytes(target)
+    settings = farm.render_settings or PRESETS[spec.preset]
+    metric = choose_metric(spec.metric)
+    scorer = farm.make_scorer(metric, target)
+    timings: dict[str, float] = {}
+    t0 = time.monotonic()
+    progress("library", {"state": "start"})
+    index = await build_index(farm.pool, scorer, farm.cache_dir)
+    timings["library_index"] = time.monotonic() - t0
+    sampler = LibrarySampler(index, top=spec.library_top)
+    sampling = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
+                                                               seed=spec.seed),
+                                  farm.pool, scorer, settings, progress)
+    timings["sampling"] = sampling.wall_s
+    timings["sampling_sampler"] = sampling.sampler_s
+    timings["sampling_render"] = sampling.render_s
+    refinement = Refinement()
+    best = None
+    if sampling.selected is not None:
+        chosen = sampling.tried[sampling.selected]
+        if spec.mcmc_iters:
+            refinement = await mcmc_stage(spec, chosen.result.graph, chosen.record.loss,
+                                          chosen.result.jpeg, farm.pool, scorer, settings,
+                                          progress)
+            timings["mcmc"] = refinement.wall_s
+        t0 = time.monotonic()
+        best = await _write_best(out, chosen, refinement, farm.pool, settings)
+        timings["export"] = time.monotonic() - t0
+    _write_candidates(out, sampling)
+    timings["total"] = time.monotonic() - t_start
+    result = JobResult(input=str(image), spec=spec, metric=scorer.name,
+                       render_settings=settings.to_dict(), n=sampling.n, k=sampling.k,
+                       correctness=sampling.correctness,
+                       candidates=[t.record for t in sampling.tried],
+                       selected=sampling.selected, mcmc=refinement.proposals, best=best,
+                       timings=timings, workers=farm.pool.size, matfarm_version=__version__)
+    (out / "result.json").write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
+    return result
+
+
+async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: RenderPool,
+                      settings: RenderSettings) -> Best:
+    improved = refinement.best_graph is not None and refinement.best_origin.startswith("mcmc")
+    graph = refinement.best_graph if improved else chosen.result.graph
+    loss = refinement.best_loss if improved else chosen.record.loss
+    jpeg = refinement.best_jpeg if improved else chosen.result.jpeg
+    named = to_named(graph)
+    program33 = None if improved else chosen.result.program_graph
+    vl_text, notes = write_program(graph, "vlmaterial", program33)
+    (out / "best.py").write_text(named, encoding="utf-8")
+    (out / "best_vlmaterial.py").write_text(vl_text, encoding="utf-8")
+    (out / "best.jpg").write_bytes(jpeg)
+    origin = refinement.best_origin if improved else f"candidate:{chosen.record.index}"
+    asset = AssetInfo(name="matfarm material", description=f"matfarm {__version__}: {origin},"
+                      f" loss {loss:.6g}", tags=("matfarm",))
+    pool.submit(("export", 0), RenderRequest(request_id=uuid.uuid4().hex, source=named,
+                                             name="matfarm material", settings=settings,
+                                             export_blend=True, asset=asset))
+    _, res = await pool.next()
+    if res.blend:
+        (out / "best.blend").write_bytes(res.blend)
+    selected = chosen.record.loss
+    return Best(loss=loss, origin=origin, selected_loss=selected,
+                improvement=(1.0 - loss / selected) if selected else 0.0,
+                vlmaterial_approximations=notes)
+
+
+def _write_candidates(out: Path, sampling: Sampling) -> None:
+    folder = out / "candidates"
+    folder.mkdir(exist_ok=True)
+    for t in sampling.tried:
+        stem = folder / f"cand_{t.record.index:03d}"
+        stem.with_suffix(".py").write_text(t.source, encoding="utf-8")
+        if t.result.jpeg:
+            stem.with_suffix(".jpg").write_bytes(t.result.jpeg)

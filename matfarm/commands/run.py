@@ -1,0 +1,170 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""``matfarm run IMAGE [--n 50] [--k 20] [--mcmc-iters 200] ... --out DIR``.
+
+One image in, the best editable material out: candidates from the sampler are rendered on a
+pool of persistent Blender workers as they arrive (stop at K valid or N tried), the valid one
+with the lowest loss is selected and refined by MCMC, and DIR gets ``result.json``,
+``best.py``, ``best_vlmaterial.py``, ``best.jpg``, ``best.blend`` and ``candidates/``.
+
+Runs on an embedded local Ray (or ``MATFARM_RAY_ADDRESS``); ``--local`` uses Blender children
+of this process instead. Any image PIL reads, of any size, is centre-cropped and resized to
+512x512. The metric defaults to the paper's style loss when VGG19 weights are present and to
+the weights-free ``texture-swd`` otherwise; the result says which one ran.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from matfarm.errors import MatfarmError
+
+
+def add_parser(sub: Any, name: str) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser(name, help="turn an image into a material (sample, select, MCMC)",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("image", type=Path, metavar="IMAGE")
+    p.add_argument("--n", type=int, default=50, help="most candidates tried (N)")
+    p.add_argument("--k", type=int, default=20, help="stop at this many valid (K)")
+    p.add_argument("--mcmc-iters", type=int, default=200, help="MCMC rendered proposals")
+    p.add_argument("--mcmc-chains", type=int, default=1, help="independent chains (C)")
+    p.add_argument("--mcmc-batch", type=int, default=1,
+                   help="proposals per chain per step, rendered in parallel (B)")
+    p.add_argument("--p-acc", type=float, default=0.05, help="accept-anyway probability")
+    p.add_argument("--sampler", default="library", choices=("library",))
+    p.add_argument("--metric", default="auto",
+                   help="selection metric (auto: style with VGG19 weights, else texture-swd)")
+    p.add_argument("--preset", default="default", help="render preset")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=None,
+                   help="render workers (default: one per CPU core)")
+    p.add_argument("--library-top", type=int, default=5,
+                   help="library sampler: nearest materials to vary")
+    p.add_argument("--local", action="store_true", help="no Ray: workers in this process")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR",
+                   help="output directory (default: out/run-<image name>)")
+
+
+class Bars:
+    """One progress line per stage on stderr."""
+
+    def __init__(self, stream: Any = sys.stderr) -> None:
+        self.stream = stream
+        self.last = ""
+        self.tty = getattr(stream, "isatty", lambda: False)()
+        self.shown = 0.0
+
+    @staticmethod
+    def _bar(done: int, total: int, width: int = 24) -> str:
+        fill = int(width * min(done, total) / total) if total else width
+        return "#" * fill + "." * (width - fill)
+
+    def __call__(self, stage: str, info: dict[str, Any]) -> None:
+        """Progress callback for the pipeline."""
+        if stage == "library":
+            line = "library  ranking the shipped materials against the image"
+        elif stage == "sampling":
+            line = (f"sampling [{self._bar(info['k'], info['k_target'])}] {info['k']}/"
+                    f"{info['k_target']} valid, {info['tried']}/{info['n_max']} tried")
+        else:
+            line = (f"mcmc     [{self._bar(info['done'], info['total'])}] {info['done']}/"
+                    f"{info['total']} proposals, loss {info['start_loss']:.4g} ->"
+                    f" {info['best_loss']:.4g}")
+        now = time.monotonic()
+        if self.tty:
+            self.stream.write("\r" + line.ljust(len(self.last)))
+        elif line.split("[")[0] != self.last.split("[")[0] or now - self.shown > 5:
+            self.stream.write(line + "\n")
+            self.shown = now
+        self.stream.flush()
+        self.last = line
+
+    def end(self) -> None:
+        """Finish the current line."""
+        if self.tty and self.last:
+            self.stream.write("\n")
+
+
+def _summary(result: Any, out: Path) -> str:
+    best = result.best
+    rows = [("metric", result.metric), ("tried (n)", str(result.n)),
+            ("valid (k)", str(result.k)), ("correctness k/n", f"{result.correctness:.3f}"),
+            ("selected", f"candidate {result.selected}" if result.selected is not None
+             else "none valid")]
+    if best is not None:
+        rows += [("selected loss", f"{best.selected_loss:.6g}"),
+                 ("MCMC proposals", str(len(result.mcmc))),
+                 ("best loss", f"{best.loss:.6g} ({best.origin})"),
+                 ("improvement", f"{100 * best.improvement:.1f} %")]
+    rows += [(f"time: {k}", f"{v:.1f} s") for k, v in result.timings.items()
+             if not k.startswith("sampling_")]
+    rows.append(("results", str(out)))
+    width = max(len(k) for k, _ in rows)
+    return "\n".join(f"  {k:<{width}}  {v}" for k, v in rows) + "\n"
+
+
+def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
+    from matfarm.actors.pool import LocalRenderPool, RayRenderPool
+    from matfarm.actors.scorer import LocalScorer, RayScorer
+    from matfarm.jobs.run import Farm
+    from matfarm.settings import load_settings
+    from matfarm.workers.supervisor import WorkerSettings
+
+    env = load_settings()
+    cpus = os.cpu_count() or 1
+    workers = args.workers or cpus
+    threads = max(1, cpus // workers)
+    render = settings.replace(threads=threads)
+    wsettings = WorkerSettings(render=render, group_library=env.node_groups,
+                               python=env.worker_python, max_nodes=env.max_nodes)
+    cache = Path(env.cache_dir).expanduser()
+    if args.local:
+        pool = LocalRenderPool(workers, wsettings)
+        return Farm(pool, lambda m, t: LocalScorer(m, t), cache, render), None
+    from matfarm.cluster.connect import ClusterSettings, connect, disconnect
+
+    connect(ClusterSettings(address=env.ray_address, render_slots=workers))
+    pool = RayRenderPool(workers, wsettings, render_threads=threads)
+    return Farm(pool, lambda m, t: RayScorer(m, t), cache, render), disconnect
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run one job; 0 on success, 1 when no candidate was valid, 2 on bad input."""
+    from matfarm.jobs.models import JobSpec
+    from matfarm.jobs.run import prepare_input, run_job
+    from matfarm.workers.studio import PRESETS
+
+    out = args.out or Path("out") / f"run-{args.image.stem}"
+    try:
+        spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.mcmc_iters,
+                       mcmc_chains=args.mcmc_chains, mcmc_batch=args.mcmc_batch,
+                       p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
+                       preset=args.preset, seed=args.seed,
+                       library_top=args.library_top).check()
+        prepare_input(args.image)  # a bad image fails here, before any worker starts
+        if args.workers is not None and args.workers < 1:
+            raise MatfarmError("--workers must be at least 1")
+    except MatfarmError as err:
+        sys.stderr.write(f"matfarm run: {err}\n")
+        return 2
+    farm, stop = _farm(args, PRESETS[spec.preset])
+    bars = Bars()
+    try:
+        result = asyncio.run(run_job(args.image, spec, farm, out, bars))
+    except MatfarmError as err:
+        bars.end()
+        sys.stderr.write(f"matfarm run: {err}\n")
+        return 2
+    finally:
+        farm.pool.close()
+        if stop is not None:
+            stop()
+    bars.end()
+    sys.stdout.write(_summary(result, out))
+    return 0 if result.best is not None else 1

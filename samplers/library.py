@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The embedded ``library`` sampler: nearest library materials plus augmentation variants.
+
+The paper's nearest-neighbour baseline with parameter augmentation, for machines with no model.
+It needs a :class:`LibraryIndex`: every shipped material's graph and a render, with its loss
+against the input under the job's selection metric (``jobs.library_index`` builds it on the
+render pool, cached by content hash). Candidates, in order: the ``top`` best matches as they
+are, then augmentation-mode variants of them in turn (variant i of material j drawn with the
+generator seeded ``(seed, i)``), written as ``named`` programs.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from collections.abc import AsyncIterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from matfarm.materials.graph import MaterialGraph
+from matfarm.materials.mutate import AUG, mutate
+from matfarm.materials.transpile import to_named
+from matfarm.samplers.base import Candidate, SampleRequest
+
+
+@dataclass(frozen=True)
+class IndexEntry:
+    """One library material as the sampler sees it."""
+
+    key: str
+    source: str
+    graph: MaterialGraph
+    loss: float
+    """Selection-metric loss of its render against this job's input (lower is closer)."""
+
+
+@dataclass(frozen=True)
+class LibraryIndex:
+    """Library materials ranked for one input (best first)."""
+
+    metric: str
+    entries: tuple[IndexEntry, ...]
+
+
+class LibrarySampler:
+    """See the module docstring."""
+
+    name = "library"
+
+    def __init__(self, index: LibraryIndex, top: int = 5) -> None:
+        if not index.entries:
+            raise ValueError("the library index is empty")
+        self.index = index
+        self.top = max(1, min(top, len(index.entries)))
+
+    def candidate(self, i: int, seed: int) -> Candidate:
+        """Candidate ``i`` (deterministic in ``seed`` and ``i``)."""
+        best = self.index.entries[:self.top]
+        if i < self.top:
+            entry = best[i]
+            return Candidate(index=i, source=entry.source, origin=f"library:{entry.key}")
+        entry = best[(i - self.top) % self.top]
+        m = mutate(entry.graph, np.random.default_rng([seed, i]), AUG)
+        return Candidate(index=i, source=to_named(m.graph),
+                         origin=f"aug:{entry.key}#{seed}.{i}")
+
+    async def stream(self, request: SampleRequest) -> AsyncIterator[Candidate]:
+        """Candidates 0..n-1; each variant is computed when asked for."""
+        for i in range(request.n):
+            yield self.candidate(i, request.seed)
+            await asyncio.sleep(0)
