@@ -46,6 +46,8 @@ class ClusterInfo:
     address: str
     embedded: bool
     resources: dict[str, float]
+    started: bool
+    """Whether this call initialised Ray (so the caller should also disconnect)."""
 
 
 def connect(settings: ClusterSettings | None = None) -> ClusterInfo:
@@ -53,7 +55,8 @@ def connect(settings: ClusterSettings | None = None) -> ClusterInfo:
     import ray
 
     settings = settings or ClusterSettings()
-    if not ray.is_initialized():
+    started = not ray.is_initialized()
+    if started:
         runtime_env = {"env_vars": dict(settings.env)} if settings.env else None
         try:
             if settings.address:
@@ -74,7 +77,8 @@ def connect(settings: ClusterSettings | None = None) -> ClusterInfo:
             raise ConfigError(f"cannot start or reach Ray at {where}: {err}") from err
     ctx = ray.get_runtime_context()
     return ClusterInfo(address=ctx.gcs_address, embedded=not settings.address,
-                       resources={k: float(v) for k, v in ray.cluster_resources().items()})
+                       resources={k: float(v) for k, v in ray.cluster_resources().items()},
+                       started=started)
 
 
 def disconnect() -> None:

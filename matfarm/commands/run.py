@@ -129,9 +129,10 @@ def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
         return Farm(pool, lambda m, t: LocalScorer(m, t), cache, render), None
     from matfarm.cluster.connect import ClusterSettings, connect, disconnect
 
-    connect(ClusterSettings(address=env.ray_address, render_slots=workers))
+    info = connect(ClusterSettings(address=env.ray_address, render_slots=workers))
     pool = RayRenderPool(workers, wsettings, render_threads=threads)
-    return Farm(pool, lambda m, t: RayScorer(m, t), cache, render), disconnect
+    return Farm(pool, lambda m, t: RayScorer(m, t), cache, render), \
+        disconnect if info.started else None
 
 
 def run(args: argparse.Namespace) -> int:

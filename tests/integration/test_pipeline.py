@@ -1,0 +1,213 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The pipeline on real Ray actors and real Blender workers: end to end, determinism across
+worker counts and executors, a killed render actor, cancellation and resizing."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import signal
+import time
+import uuid
+
+import msgspec
+import numpy as np
+import pytest
+from PIL import Image
+
+from matfarm.actors.pool import LocalRenderPool, RayRenderPool
+from matfarm.actors.scorer import LocalScorer, RayScorer
+from matfarm.jobs.models import JobSpec
+from matfarm.jobs.run import Farm, run_job
+from matfarm.workers.protocol import RenderRequest
+from matfarm.workers.studio import RenderSettings
+from matfarm.workers.supervisor import WorkerSettings
+from tests.builders import noise_program
+from tests.conftest import HOSTILE
+
+pytestmark = [pytest.mark.blender, pytest.mark.ray]
+FAST = RenderSettings(samples=1, threads=1)
+SPEC = JobSpec(n=6, k=2, mcmc_iters=4, mcmc_batch=2, seed=7)
+TIMINGS = {"timings", "exec_s", "render_s", "workers", "input"}
+
+
+@pytest.fixture(scope="module")
+def ray_cluster():
+    from matfarm.cluster.connect import ClusterSettings, connect, disconnect
+
+    info = connect(ClusterSettings(num_cpus=2, render_slots=2))
+    yield info
+    disconnect()
+
+
+@pytest.fixture(scope="module")
+def image(tmp_path_factory):
+    """A synthetic texture (seeded): rough brown blotches on grey."""
+    rng = np.random.default_rng(3)
+    base = rng.random((16, 16, 1)) * np.array([0.5, 0.35, 0.2]) + 0.25
+    img = Image.fromarray((base * 255).astype("uint8")).resize((640, 480), Image.BICUBIC)
+    path = tmp_path_factory.mktemp("input") / "texture.png"
+    img.save(path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    return tmp_path_factory.mktemp("cache")
+
+
+def _strip(value):
+    if isinstance(value, dict):
+        return {k: _strip(v) for k, v in value.items() if k not in TIMINGS}
+    if isinstance(value, list):
+        return [_strip(v) for v in value]
+    return value
+
+
+def _ray_farm(workers, cache, pool_cls=RayRenderPool):
+    pool = pool_cls(workers, WorkerSettings(render=FAST), render_threads=1)
+    return Farm(pool, lambda m, t: RayScorer(m, t), cache, FAST)
+
+
+def _run(farm, image, out, spec=SPEC):
+    try:
+        result = asyncio.run(run_job(image, spec, farm, out))
+    finally:
+        farm.pool.close()
+    return result, _strip(json.loads((out / "result.json").read_text()))
+
+
+_RESULTS = {}
+
+
+def test_end_to_end_on_ray(ray_cluster, image, cache, tmp_path):
+    result, doc = _run(_ray_farm(2, cache), image, tmp_path)
+    _RESULTS["two"] = doc
+    assert doc["schema_version"] == 1 and doc["metric"] == "texture-swd"
+    assert 1 <= result.n <= SPEC.n and result.k <= SPEC.k
+    assert result.correctness == pytest.approx(result.k / result.n)
+    assert len(result.mcmc) == SPEC.mcmc_iters
+    assert result.best is not None and result.best.loss <= result.best.selected_loss
+    for name in ("best.py", "best_vlmaterial.py", "best.jpg", "best.blend", "input.jpg"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert len(list((tmp_path / "candidates").glob("*.py"))) == result.n
+    with Image.open(tmp_path / "input.jpg") as img:
+        assert img.size == (512, 512)
+    assert (tmp_path / "best.py").read_text().startswith("# matfarm: dialect=named")
+
+
+def test_same_seed_same_result_with_one_worker(ray_cluster, image, cache, tmp_path):
+    if "two" not in _RESULTS:
+        pytest.skip("needs test_end_to_end_on_ray")
+    _, doc = _run(_ray_farm(1, cache), image, tmp_path)
+    assert doc == _RESULTS["two"]
+
+
+def test_in_process_pool_gives_the_same_result(image, cache, tmp_path):
+    if "two" not in _RESULTS:
+        pytest.skip("needs test_end_to_end_on_ray")
+    farm = Farm(LocalRenderPool(2, WorkerSettings(render=FAST)),
+                lambda m, t: LocalScorer(m, t), cache, FAST)
+    _, doc = _run(farm, image, tmp_path)
+    assert doc == _RESULTS["two"]
+
+
+class KillingPool(RayRenderPool):
+    """Kills the process of a busy render actor after a few results."""
+
+    def __init__(self, *a, **kw):
+        super().__init__(*a, **kw)
+        self.seen = 0
+        self.killed = 0
+
+    async def next(self):
+        import ray
+
+        self.seen += 1
+        if self.seen == 4 and not self.killed and self._running:
+            task = next(iter(self._running.values()))
+            pid = ray.get(task.worker.info.remote()).pid
+            os.kill(pid, signal.SIGKILL)
+            self.killed += 1
+        return await super().next()
+
+
+def test_killed_render_actor_does_not_change_the_result(ray_cluster, image, cache, tmp_path):
+    if "two" not in _RESULTS:
+        pytest.skip("needs test_end_to_end_on_ray")
+    farm = _ray_farm(2, cache, KillingPool)
+    pool = farm.pool
+    _, doc = _run(farm, image, tmp_path)
+    assert pool.killed == 1 and pool.stats.replaced >= 1 and pool.stats.retried >= 1
+    assert doc == _RESULTS["two"]
+
+
+def _req(source, **kw):
+    return RenderRequest(request_id=uuid.uuid4().hex, source=source, **kw)
+
+
+def test_cancel_frees_the_pool(ray_cluster):
+    pool = RayRenderPool(2, WorkerSettings(render=FAST), render_threads=1)
+    try:
+        hang = (HOSTILE / "85_while_true.py").read_text()
+        slow = FAST.replace(timeout_s=120.0)
+        pool.submit("a", _req(hang, settings=slow))
+        pool.submit("b", _req(hang, settings=slow))
+        pool.submit("c", _req(hang, settings=slow))  # queued behind the two
+        time.sleep(4.0)
+        pool.cancel(["a", "b", "c"])
+        pool.submit("ok", _req(noise_program(), settings=FAST.replace(resolution=64)))
+        start = time.monotonic()
+        tag, res = asyncio.run(pool.next())
+        assert tag == "ok" and res.jpeg, res.reason  # rendered (64 px: under 12 KB is fine)
+        assert time.monotonic() - start < 60  # not the 120 s the hung programs had
+        assert pool.pending() == 0
+    finally:
+        pool.close()
+
+
+def test_pool_resizes_while_working(ray_cluster):
+    pool = RayRenderPool(1, WorkerSettings(render=FAST.replace(resolution=64)),
+                         render_threads=1)
+    try:
+        for i in range(6):
+            pool.submit(i, _req(noise_program()))
+
+        async def drain():
+            got = []
+            while len(got) < 6:
+                tag, res = await pool.next()
+                got.append((tag, res.error_kind))
+                if len(got) == 1:
+                    pool.resize(2)
+                if len(got) == 4:
+                    pool.resize(1)
+            return got
+
+        got = asyncio.run(drain())
+        assert sorted(t for t, _ in got) == list(range(6))
+        assert all(kind in (None, "degenerate") for _, kind in got)
+        assert pool.size == 1
+    finally:
+        pool.close()
+
+
+def test_run_cli_rejects_bad_input_before_any_work(tmp_path, capsys):
+    from matfarm.cli import main
+
+    bad = tmp_path / "notes.png"
+    bad.write_text("not an image")
+    assert main(["run", str(bad), "--out", str(tmp_path / "o")]) == 2
+    assert "matfarm run:" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+    assert main(["run", str(bad), "--k", "5", "--n", "2"]) == 2
+
+
+def test_result_schema_round_trips(tmp_path):
+    from matfarm.jobs.models import JobResult
+
+    if "two" not in _RESULTS:
+        pytest.skip("needs test_end_to_end_on_ray")
+    doc = dict(_RESULTS["two"], input="x", timings={}, workers=2)
+    msgspec.convert(doc, JobResult)
