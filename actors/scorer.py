@@ -50,7 +50,11 @@ class LocalScorer:
 class ScorerActor:
     """Ray actor around :class:`LocalScorer` (lifecycle: ready, check_health, shutdown)."""
 
-    def __init__(self, metric: str, target_jpeg: bytes, cfg: ScoringConfig | None) -> None:
+    def __init__(self, metric: str, target_jpeg: bytes, cfg: ScoringConfig | None,
+                 threads: int = 1) -> None:
+        import torch
+
+        torch.set_num_threads(threads)  # share the node with the render workers
         self.local = LocalScorer(metric, target_jpeg, cfg)
 
     def ready(self) -> str:

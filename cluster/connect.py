@@ -33,6 +33,9 @@ class ClusterSettings:
     scorer_slots: int = 1
     """Scorer slots of the embedded Ray."""
     namespace: str = "matfarm"
+    worker_niceness: int = 0
+    """Nice level of the embedded Ray's workers (Ray's default, 15, starves render workers
+    whenever the driver or a scorer is busy)."""
     object_store_mb: int = 256
     """Object store of the embedded Ray (renders are small)."""
     env: dict[str, str] = field(default_factory=dict)
@@ -71,7 +74,9 @@ def connect(settings: ClusterSettings | None = None) -> ClusterInfo:
                          namespace=settings.namespace, include_dashboard=False,
                          log_to_driver=False, runtime_env=runtime_env,
                          object_store_memory=settings.object_store_mb * 2**20,
-                         configure_logging=False)
+                         configure_logging=False,
+                         # Ray runs workers at nice 15 by default; here they are the work
+                         _system_config={"worker_niceness": settings.worker_niceness})
         except (ConnectionError, ValueError, RuntimeError) as err:
             where = settings.address or "an embedded local cluster"
             raise ConfigError(f"cannot start or reach Ray at {where}: {err}") from err

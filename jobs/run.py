@@ -9,6 +9,7 @@ render as its preview) and ``candidates/`` (every counted candidate's program an
 
 from __future__ import annotations
 
+import functools
 import io
 import time
 import uuid
@@ -74,6 +75,9 @@ class Farm:
     cache_dir: Path
     render_settings: RenderSettings | None = None
     """Settings to render with instead of the spec's preset (threads, device...)."""
+    make_sampler: Callable[[Callable[[], Any]], Any] | None = None
+    """Given a sampler factory, the sampler to use (e.g. a Ray replica); ``None``: call the
+    factory here."""
 
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
@@ -95,10 +99,15 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     progress("library", {"state": "start"})
     index = await build_index(farm.pool, scorer, farm.cache_dir)
     timings["library_index"] = time.monotonic() - t0
-    sampler = LibrarySampler(index, top=spec.library_top)
-    sampling = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
-                                                               seed=spec.seed),
-                                  farm.pool, scorer, settings, progress)
+    factory = functools.partial(LibrarySampler, index, spec.library_top)
+    sampler = farm.make_sampler(factory) if farm.make_sampler else factory()
+    try:
+        sampling = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
+                                                                   seed=spec.seed),
+                                      farm.pool, scorer, settings, progress)
+    finally:
+        if hasattr(sampler, "close"):
+            sampler.close()
     timings["sampling"] = sampling.wall_s
     timings["sampling_sampler"] = sampling.sampler_s
     timings["sampling_render"] = sampling.render_s

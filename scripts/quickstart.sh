@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Set up matfarm and render the bundled example programs (Blender 3.3-style and current-API).
+# Set up matfarm and run a real job on the bundled example image (a render of a library
+# material at other parameters, made by scripts/make_example_image.py), on an embedded local
+# Ray with one Blender worker per core. A few minutes on a 2-core machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 out=${1:-out/quickstart}
-.venv/bin/matfarm render examples/*.py --out "$out" --blend || true
+.venv/bin/matfarm run examples/images/brick_variant.jpg --n 8 --k 4 --mcmc-iters 16 \
+    --mcmc-batch 2 --out "$out"
 echo
-echo "renders and .blend files are in $out/"
+echo "results are in $out/ (best.py, best.blend, best.jpg, result.json, candidates/)"

@@ -130,9 +130,11 @@ def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
     from matfarm.cluster.connect import ClusterSettings, connect, disconnect
 
     info = connect(ClusterSettings(address=env.ray_address, render_slots=workers))
+    from matfarm.actors.sampler import RemoteSampler
+
     pool = RayRenderPool(workers, wsettings, render_threads=threads)
-    return Farm(pool, lambda m, t: RayScorer(m, t), cache, render), \
-        disconnect if info.started else None
+    return Farm(pool, lambda m, t: RayScorer(m, t), cache, render,
+                make_sampler=RemoteSampler), disconnect if info.started else None
 
 
 def run(args: argparse.Namespace) -> int:

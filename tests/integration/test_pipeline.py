@@ -66,8 +66,10 @@ def _strip(value):
 
 
 def _ray_farm(workers, cache, pool_cls=RayRenderPool):
+    from matfarm.actors.sampler import RemoteSampler
+
     pool = pool_cls(workers, WorkerSettings(render=FAST), render_threads=1)
-    return Farm(pool, lambda m, t: RayScorer(m, t), cache, FAST)
+    return Farm(pool, lambda m, t: RayScorer(m, t), cache, FAST, make_sampler=RemoteSampler)
 
 
 def _run(farm, image, out, spec=SPEC):

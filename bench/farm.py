@@ -1,0 +1,234 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The farm against the paper's process model, side by side in one run on this machine.
+
+Stages, each run the same way by every approach (same candidates, same proposals, same seeds):
+
+* sampling: ``--n`` library-sampler candidates for the bundled example image, all validated;
+* MCMC: ``--iters`` proposals from the selected candidate (C = 1).
+
+Approaches:
+
+* ``paper``: one fresh Python+bpy process per render (studio built, program run, rendered),
+  sequential; MCMC adds the paper's other launches: one per proposal for parameter sampling
+  (``sample_params.py``: a process that builds the scene and runs the program) and one per
+  accepted proposal for re-analysis (``analyze.py``);
+* ``farm-1``: a Ray pool with one persistent worker (all cores), B = 1;
+* ``farm-2``: two workers (one core each), B = 1 (MCMC) - the paper's loop cannot use them;
+* ``farm-2-b2``: two workers, B = 2 (two proposals per step; equal budget of proposals).
+
+Prints one JSON line per (stage, approach) and a summary with the ratios.
+
+    .venv/bin/python bench/farm.py [--n 12] [--iters 16] [--image examples/images/...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from matfarm.actors.pool import PoolStats, RayRenderPool  # noqa: E402
+from matfarm.actors.scorer import LocalScorer  # noqa: E402
+from matfarm.cluster.connect import ClusterSettings, connect, disconnect  # noqa: E402
+from matfarm.jobs.library_index import build_index  # noqa: E402
+from matfarm.jobs.models import JobSpec  # noqa: E402
+from matfarm.jobs.pipeline import mcmc_stage, sample_stage  # noqa: E402
+from matfarm.jobs.run import prepare_input  # noqa: E402
+from matfarm.samplers.base import SampleRequest  # noqa: E402
+from matfarm.samplers.library import LibrarySampler  # noqa: E402
+from matfarm.workers.protocol import RenderResult  # noqa: E402
+from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
+from matfarm.workers.validate import judge, strip_jpeg_comments  # noqa: E402
+
+FRESH = textwrap.dedent("""
+    import sys, json
+    import bpy
+    from matfarm.workers import studio
+    from matfarm.workers.execute import detect_dialect, execute_program
+    samples, threads, src, out = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
+    settings = studio.RenderSettings(samples=samples, threads=threads)
+    scene = studio.build_studio_scene(bpy, settings)
+    mat = bpy.data.materials.new("Material")
+    mat.node_tree.nodes.clear()
+    plane = bpy.data.objects[studio.PLANE_NAME]
+    plane.data.materials.clear(); plane.data.materials.append(mat)
+    source = open(src).read()
+    execute_program(mat, source, detect_dialect(source))
+    if out != "-":
+        scene.render.filepath = out
+        bpy.ops.render.render(write_still=True)
+""")
+
+
+def _launch(source: str, settings: RenderSettings, render: bool) -> bytes:
+    with tempfile.TemporaryDirectory() as tmp:
+        script, prog, out = Path(tmp) / "fresh.py", Path(tmp) / "p.py", Path(tmp) / "r.jpg"
+        script.write_text(FRESH)
+        prog.write_text(source)
+        subprocess.run([sys.executable, str(script), str(settings.samples),
+                        str(settings.threads), str(prog), str(out) if render else "-"],
+                       capture_output=True, check=False, timeout=settings.timeout_s + 60)
+        return out.read_bytes() if render and out.exists() else b""
+
+
+class FreshProcessPool:
+    """The paper's process model behind the pool interface: one launch per render, in order,
+    plus ``extra`` launches without rendering before each (parameter sampling)."""
+
+    def __init__(self, settings: RenderSettings, extra: int = 0) -> None:
+        self.settings, self.extra = settings, extra
+        self.queue: list = []
+        self.stats = PoolStats()
+        self.launches = 0
+
+    @property
+    def size(self) -> int:
+        return 1
+
+    def submit(self, tag, req) -> None:
+        self.queue.append((tag, req))
+
+    async def next(self):
+        tag, req = self.queue.pop(0)
+        for _ in range(self.extra):
+            await asyncio.to_thread(_launch, req.source, self.settings, False)
+            self.launches += 1
+        t = time.perf_counter()
+        raw = await asyncio.to_thread(_launch, req.source, self.settings, True)
+        self.launches += 1
+        jpeg = strip_jpeg_comments(raw) if raw else b""
+        verdict = judge(jpeg) if jpeg else None
+        valid = bool(verdict and verdict.valid)
+        return tag, RenderResult(request_id=req.request_id, valid=valid, jpeg=jpeg,
+                                 error_kind=None if valid else "degenerate",
+                                 render_s=time.perf_counter() - t, graph=None)
+
+    def cancel(self, tags) -> None:
+        tags = set(tags)
+        self.queue = [q for q in self.queue if q[0] not in tags]
+
+    def pending(self) -> int:
+        return len(self.queue)
+
+    def close(self) -> None:
+        pass
+
+
+async def _sampling(pool, sampler, spec, target, scorer, settings):
+    t = time.perf_counter()
+    out = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
+                                                          seed=spec.seed),
+                             pool, scorer, settings)
+    return out, time.perf_counter() - t
+
+
+async def _mcmc(pool, spec, graph, loss, scorer, settings):
+    t = time.perf_counter()
+    out = await mcmc_stage(spec, graph, loss, b"", pool, scorer, settings)
+    return out, time.perf_counter() - t
+
+
+def main() -> None:  # noqa: PLR0915 - one straight measurement script
+    """Run every stage with every approach."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--n", type=int, default=12)
+    ap.add_argument("--iters", type=int, default=16)
+    ap.add_argument("--samples", type=int, default=8)
+    ap.add_argument("--image", type=Path, default=ROOT / "examples/images/brick_variant.jpg")
+    args = ap.parse_args()
+    cpus = os.cpu_count() or 1
+    target = prepare_input(args.image)
+    scorer = LocalScorer("texture-swd", target)
+    connect(ClusterSettings(num_cpus=cpus, render_slots=cpus))
+    cache = Path(tempfile.gettempdir()) / "matfarm-bench-cache"
+    base = RenderSettings(samples=args.samples)
+    warm = RayRenderPool(2, WorkerSettings(render=base.replace(threads=1)), render_threads=1)
+    index = asyncio.run(build_index(warm, scorer, cache))
+    warm.close()
+    sampler = LibrarySampler(index, top=5)
+    spec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, seed=1)
+    rows, start = {}, None
+    # farm-1 first: its candidates carry graphs, and every approach refines that same start
+    approaches = [("farm-1", 1, 1, cpus), ("paper", None, 1, cpus), ("farm-2", 2, 1, 1),
+                  ("farm-2-b2", 2, 2, 1)]
+    for name, workers, batch, threads in approaches:
+        settings = base.replace(threads=threads if workers else 0)
+        if workers is None:
+            pools = (FreshProcessPool(settings), FreshProcessPool(settings, extra=1))
+        else:
+            pool = RayRenderPool(workers, WorkerSettings(render=settings),
+                                 render_threads=threads)
+            pools = (pool, pool)
+        samp, samp_s = asyncio.run(_sampling(pools[0], sampler, spec, target, scorer, settings))
+        if start is None:
+            start = samp
+        chosen = start.tried[start.selected] if start.selected is not None else None
+        row = {"stage": "sampling", "approach": name, "candidates": samp.n, "valid": samp.k,
+               "wall_s": samp_s, "sampler_s": samp.sampler_s, "render_s_sum": samp.render_s,
+               "workers": workers or 1}
+        print(json.dumps(row), flush=True)  # noqa: T201
+        rows[("sampling", name)] = row
+        if chosen is not None and chosen.result.graph is not None:
+            mspec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, mcmc_batch=batch, seed=1)
+            ref, mc_s = asyncio.run(_mcmc(pools[1], mspec, chosen.result.graph,
+                                          chosen.record.loss, scorer, settings))
+            extra_s = 0.0
+            if workers is None:  # the paper re-analyses each accepted proposal
+                t = time.perf_counter()
+                for p in ref.proposals:
+                    if p.accepted:
+                        _launch(chosen.source, settings, False)
+                extra_s = time.perf_counter() - t
+            row = {"stage": "mcmc", "approach": name, "proposals": len(ref.proposals),
+                   "batch": batch, "wall_s": mc_s + extra_s, "start_loss": chosen.record.loss,
+                   "final_loss": ref.best_loss,
+                   "accepted": sum(p.accepted for p in ref.proposals), "workers": workers or 1}
+            print(json.dumps(row), flush=True)  # noqa: T201
+            rows[("mcmc", name)] = row
+        for p in set(pools):
+            p.close()
+    disconnect()
+    summary = _summary(rows)
+    print(json.dumps({"summary": summary, "cpus": cpus, "samples": args.samples,  # noqa: T201
+                      "n": args.n, "iters": args.iters}), flush=True)
+
+
+def _summary(rows: dict) -> dict:
+    """Ratios between the approaches."""
+    summary = {}
+    for stage in ("sampling", "mcmc"):
+        paper = rows.get((stage, "paper"), {}).get("wall_s")
+        for name in ("farm-1", "farm-2", "farm-2-b2"):
+            if paper and (stage, name) in rows:
+                summary[f"{stage}_paper_over_{name}"] = paper / rows[(stage, name)]["wall_s"]
+    if ("sampling", "farm-2") in rows and ("sampling", "farm-1") in rows:
+        summary["sampling_2_workers_speedup"] = (rows[("sampling", "farm-1")]["wall_s"]
+                                                 / rows[("sampling", "farm-2")]["wall_s"])
+    if ("mcmc", "farm-2-b2") in rows and ("mcmc", "farm-1") in rows:
+        summary["mcmc_b2_speedup_over_farm1"] = (rows[("mcmc", "farm-1")]["wall_s"]
+                                                 / rows[("mcmc", "farm-2-b2")]["wall_s"])
+    try:
+        e2e_paper = rows[("sampling", "paper")]["wall_s"] + rows[("mcmc", "paper")]["wall_s"]
+        e2e_farm = rows[("sampling", "farm-2")]["wall_s"] + rows[("mcmc", "farm-2-b2")]["wall_s"]
+        summary["end_to_end_paper_over_farm2_b2"] = e2e_paper / e2e_farm
+        s2 = rows[("sampling", "farm-2")]
+        summary["sampling_overlap_wall_over_max_part"] = s2["wall_s"] / max(
+            s2["sampler_s"], s2["render_s_sum"] / 2)
+    except KeyError:
+        pass
+    return summary
+
+
+if __name__ == "__main__":
+    main()
