@@ -110,6 +110,7 @@ class _Base:
     def __init__(self) -> None:
         self.stats = PoolStats()
         self._queue: collections.deque[_Task] = collections.deque()
+        self._running: dict[Any, _Task] = {}
         self._cancelled: set[Hashable] = set()
 
     def submit(self, tag: Hashable, req: RenderRequest) -> None:
@@ -118,6 +119,10 @@ class _Base:
         self._queue.append(_Task(tag, req))
         self.stats.submitted += 1
         self._dispatch()
+
+    def pending(self) -> int:
+        """Requests queued or running."""
+        return len(self._queue) + len(self._running)
 
     def _finish(self, task: _Task, result: RenderResult) -> RenderResult | None:
         """The result to hand out, or None (cancelled, or queued again for a retry)."""
@@ -198,10 +203,6 @@ class LocalRenderPool(_Base):
         for task in self._running.values():
             if task.tag in tags:
                 task.worker.abort()
-
-    def pending(self) -> int:
-        """Requests queued or running."""
-        return len(self._queue) + len(self._running)
 
     def resize(self, n: int) -> None:
         """Grow or shrink to ``n`` children."""
@@ -370,10 +371,6 @@ class RayRenderPool(_Base):
         for task in self._running.values():
             if task.tag in tags:
                 task.worker.abort.remote()
-
-    def pending(self) -> int:
-        """Requests queued or running."""
-        return len(self._queue) + len(self._running)
 
     def resize(self, n: int) -> None:
         """Grow or shrink to ``n`` actors; busy actors retire after their request."""

@@ -13,8 +13,13 @@ Approaches:
   (``sample_params.py``: a process that builds the scene and runs the program) and one per
   accepted proposal for re-analysis (``analyze.py``);
 * ``farm-1``: a Ray pool with one persistent worker (all cores), B = 1;
-* ``farm-2``: two workers (one core each), B = 1 (MCMC) - the paper's loop cannot use them;
+* ``farm-2``: two workers, B = 1 (MCMC) - the paper's loop cannot use them;
 * ``farm-2-b2``: two workers, B = 2 (two proposals per step; equal budget of proposals).
+
+Every worker renders with all cores (``threads`` 0): a Cycles render pinned to one thread keeps
+a second core busy waiting (19.4 CPU-s for a 9.8 s render here), which makes two 1-thread
+workers slower than one (measured: 0.098 against 0.105 renders/s; all-core: 0.206 against
+0.209).
 
 Prints one JSON line per (stage, approach) and a summary with the ratios.
 
@@ -153,22 +158,21 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
     connect(ClusterSettings(num_cpus=cpus, render_slots=cpus))
     cache = Path(tempfile.gettempdir()) / "matfarm-bench-cache"
     base = RenderSettings(samples=args.samples)
-    warm = RayRenderPool(2, WorkerSettings(render=base.replace(threads=1)), render_threads=1)
+    warm = RayRenderPool(2, WorkerSettings(render=base), render_threads=1)
     index = asyncio.run(build_index(warm, scorer, cache))
     warm.close()
     sampler = LibrarySampler(index, top=5)
     spec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, seed=1)
     rows, start = {}, None
     # farm-1 first: its candidates carry graphs, and every approach refines that same start
-    approaches = [("farm-1", 1, 1, cpus), ("paper", None, 1, cpus), ("farm-2", 2, 1, 1),
-                  ("farm-2-b2", 2, 2, 1)]
+    approaches = [("farm-1", 1, 1, 0), ("paper", None, 1, 0), ("farm-2", 2, 1, 0),
+                  ("farm-2-b2", 2, 2, 0)]
     for name, workers, batch, threads in approaches:
-        settings = base.replace(threads=threads if workers else 0)
+        settings = base.replace(threads=threads)
         if workers is None:
             pools = (FreshProcessPool(settings), FreshProcessPool(settings, extra=1))
         else:
-            pool = RayRenderPool(workers, WorkerSettings(render=settings),
-                                 render_threads=threads)
+            pool = RayRenderPool(workers, WorkerSettings(render=settings), render_threads=1)
             pools = (pool, pool)
         samp, samp_s = asyncio.run(_sampling(pools[0], sampler, spec, target, scorer, settings))
         if start is None:

@@ -41,14 +41,15 @@ def main() -> None:
     ap.add_argument("--k", type=int, default=4)
     ap.add_argument("--metric", default="auto")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=1)
     args = ap.parse_args()
     cpus = os.cpu_count() or 1
     connect(ClusterSettings(num_cpus=cpus, render_slots=cpus))
-    settings = RenderSettings(threads=max(1, cpus // 2))
+    settings = RenderSettings()  # every core (see bench/farm.py on 1-thread renders)
     cache = Path(tempfile.gettempdir()) / "matfarm-bench-cache"
     improvements = []
     for photo in args.photos:
-        pool = RayRenderPool(2, WorkerSettings(render=settings), render_threads=1)
+        pool = RayRenderPool(args.workers, WorkerSettings(render=settings), render_threads=1)
         farm = Farm(pool, lambda m, t: LocalScorer(m, t), cache, settings)
         spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.iters, mcmc_batch=args.batch,
                        metric=args.metric, seed=args.seed)

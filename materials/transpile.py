@@ -145,6 +145,17 @@ def _curve_lines(var: str, node: GraphNode, layouts: Any = None) -> list[str]:
     return out
 
 
+def _create_lines(order: list[GraphNode], names: dict[str, str]) -> list[str]:
+    """The ``# Create nodes`` section (group nodes get their node group right away)."""
+    lines = []
+    for node in order:
+        lines.append(f"    {names[node.name]} = nodes.new({node.type!r})")
+        if node.group:
+            lines.append(f"    {names[node.name]}.node_tree = bpy.data.node_groups"
+                         f"[{node.group!r}]")
+    return lines
+
+
 def to_named(graph: MaterialGraph) -> str:
     """The ``named``-dialect program of ``graph``."""
     order = graph.reachable_order()
@@ -155,11 +166,7 @@ def to_named(graph: MaterialGraph) -> str:
              "def shader_material(material: bpy.types.Material):",
              "    nodes = material.node_tree.nodes",
              "    links = material.node_tree.links", "", "    # Create nodes"]
-    for node in order:
-        lines.append(f"    {names[node.name]} = nodes.new({node.type!r})")
-        if node.group:
-            lines.append(f"    {names[node.name]}.node_tree = bpy.data.node_groups"
-                         f"[{node.group!r}]")
+    lines += _create_lines(order, names)
     lines += ["", "    # Create links to connect nodes"]
     for node in order:
         for lk in graph.links_into(node.name):
@@ -290,11 +297,7 @@ def to_vlmaterial(graph: MaterialGraph) -> str:
     lines = ["import bpy", "", "", "def shader_material(material: bpy.types.Material):",
              "    material.use_nodes = True", "    nodes = material.node_tree.nodes",
              "    links = material.node_tree.links", "", "    # Create nodes"]
-    for node in order:
-        lines.append(f"    {names[node.name]} = nodes.new({node.type!r})")
-        if node.group:
-            lines.append(f"    {names[node.name]}.node_tree = bpy.data.node_groups"
-                         f"[{node.group!r}]")
+    lines += _create_lines(order, names)
     lines += ["", "    # Create links to connect nodes"]
     for node in order:
         for lk in graph.links_into(node.name):

@@ -7,6 +7,6 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 out=${1:-out/quickstart}
 .venv/bin/matfarm run examples/images/brick_variant.jpg --n 8 --k 4 --mcmc-iters 16 \
-    --mcmc-batch 2 --out "$out"
+    --out "$out"
 echo
 echo "results are in $out/ (best.py, best.blend, best.jpg, result.json, candidates/)"

@@ -6,9 +6,9 @@ pool of persistent Blender workers as they arrive (stop at K valid or N tried), 
 with the lowest loss is selected and refined by MCMC, and DIR gets ``result.json``,
 ``best.py``, ``best_vlmaterial.py``, ``best.jpg``, ``best.blend`` and ``candidates/``.
 
-Runs on an embedded local Ray (or ``MATFARM_RAY_ADDRESS``); ``--local`` uses Blender children
-of this process instead. Any image PIL reads, of any size, is centre-cropped and resized to
-512x512. The metric defaults to the paper's style loss when VGG19 weights are present and to
+Runs on an embedded local Ray (or ``MATFARM_RAY_ADDRESS``) with one Blender worker per four
+cores (``--workers``); ``--local`` uses Blender children of this process instead. Any image PIL
+reads, of any size, is centre-cropped and resized to 512x512. The metric defaults to the paper's style loss when VGG19 weights are present and to
 the weights-free ``texture-swd`` otherwise; the result says which one ran.
 """
 
@@ -23,6 +23,8 @@ from pathlib import Path
 from typing import Any
 
 from matfarm.errors import MatfarmError
+
+THREADS_PER_WORKER = 4
 
 
 def add_parser(sub: Any, name: str) -> None:
@@ -43,7 +45,7 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--preset", default="default", help="render preset")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=None,
-                   help="render workers (default: one per CPU core)")
+                   help="render workers (default: one per 4 CPU cores, at least one)")
     p.add_argument("--library-top", type=int, default=5,
                    help="library sampler: nearest materials to vary")
     p.add_argument("--local", action="store_true", help="no Ray: workers in this process")
@@ -118,8 +120,10 @@ def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
 
     env = load_settings()
     cpus = os.cpu_count() or 1
-    workers = args.workers or cpus
-    threads = max(1, cpus // workers)
+    workers = args.workers or max(1, cpus // THREADS_PER_WORKER)
+    # A 1-thread Cycles render keeps a second core busy waiting (BENCHMARKS.md), so a
+    # worker that would get one core renders with every core instead.
+    threads = cpus // workers if cpus // workers >= 2 else 0
     render = settings.replace(threads=threads)
     wsettings = WorkerSettings(render=render, group_library=env.node_groups,
                                python=env.worker_python, max_nodes=env.max_nodes)
@@ -132,7 +136,7 @@ def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
     info = connect(ClusterSettings(address=env.ray_address, render_slots=workers))
     from matfarm.actors.sampler import RemoteSampler
 
-    pool = RayRenderPool(workers, wsettings, render_threads=threads)
+    pool = RayRenderPool(workers, wsettings, render_threads=max(1, threads or 1))
     return Farm(pool, lambda m, t: RayScorer(m, t), cache, render,
                 make_sampler=RemoteSampler), disconnect if info.started else None
 
