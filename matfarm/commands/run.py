@@ -8,8 +8,9 @@ with the lowest loss is selected and refined by MCMC, and DIR gets ``result.json
 
 Runs on an embedded local Ray (or ``MATFARM_RAY_ADDRESS``) with one Blender worker per four
 cores (``--workers``); ``--local`` uses Blender children of this process instead. Any image PIL
-reads, of any size, is centre-cropped and resized to 512x512. The metric defaults to the paper's style loss when VGG19 weights are present and to
-the weights-free ``texture-swd`` otherwise; the result says which one ran.
+reads, of any size, is centre-cropped and resized to 512x512. The metric defaults to the
+paper's style loss when VGG19 weights are present and to the weights-free ``texture-swd``
+otherwise; the result says which one ran.
 """
 
 from __future__ import annotations
