@@ -112,6 +112,7 @@ class _Base:
         self._queue: collections.deque[_Task] = collections.deque()
         self._running: dict[Any, _Task] = {}
         self._cancelled: set[Hashable] = set()
+        self._idle: list[Any] = []
 
     def submit(self, tag: Hashable, req: RenderRequest) -> None:
         """Queue ``req`` under ``tag``."""
@@ -141,7 +142,19 @@ class _Base:
             self.stats.render_s.append(result.render_s)
         return result
 
-    def _dispatch(self) -> None:  # pragma: no cover - interface
+    def _dispatch(self) -> None:
+        """Hand queued requests to idle workers (cancelled ones are dropped here)."""
+        while self._queue and self._idle:
+            task = self._queue.popleft()
+            if task.tag in self._cancelled:
+                self.stats.cancelled += 1
+                continue
+            worker = self._idle.pop(0)
+            task.worker, task.started = worker, time.monotonic()
+            self._running[self._start(worker, task.req)] = task
+
+    def _start(self, worker: Any, req: RenderRequest) -> Any:  # pragma: no cover - interface
+        """Start ``req`` on ``worker``; returns the handle ``next`` waits on."""
         raise NotImplementedError
 
 
@@ -163,15 +176,8 @@ class LocalRenderPool(_Base):
         """Workers in service."""
         return len(self._all) - self._retire
 
-    def _dispatch(self) -> None:
-        while self._queue and self._idle:
-            task = self._queue.popleft()
-            if task.tag in self._cancelled:
-                self.stats.cancelled += 1
-                continue
-            sup = self._idle.pop()
-            task.worker, task.started = sup, time.monotonic()
-            self._running[self._threads.submit(sup.render, task.req)] = task
+    def _start(self, sup: Supervisor, req: RenderRequest) -> Future:
+        return self._threads.submit(sup.render, req)
 
     async def next(self) -> tuple[Hashable, RenderResult]:
         """The next finished request."""
@@ -285,17 +291,10 @@ class RayRenderPool(_Base):
         self._retire.discard(actor)
         ray.kill(actor, no_restart=True)
 
-    def _dispatch(self) -> None:
+    def _start(self, actor: Any, req: RenderRequest) -> Any:
         from matfarm.workers.protocol import encode
 
-        while self._queue and self._idle:
-            task = self._queue.popleft()
-            if task.tag in self._cancelled:
-                self.stats.cancelled += 1
-                continue
-            actor = self._idle.pop(0)
-            task.worker, task.started = actor, time.monotonic()
-            self._running[actor.render.remote(encode(task.req))] = task
+        return actor.render.remote(encode(req))
 
     async def next(self) -> tuple[Hashable, RenderResult]:
         """The next finished request; dead and hung actors are replaced on the way."""

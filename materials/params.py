@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 import msgspec
+import numpy as np
 
 from matfarm.materials import compat
 from matfarm.materials.graph import CurveMap, GraphNode, MaterialGraph, Ramp, RampStop
@@ -90,8 +91,6 @@ def same_value(a: Any, b: Any) -> bool:
     if isinstance(a, bool) or isinstance(b, bool):
         return a == b
     if isinstance(a, (int, float)) and isinstance(b, (int, float)):
-        import numpy as np
-
         return bool(np.float32(a) == np.float32(b))
     return a == b
 

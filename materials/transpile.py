@@ -198,11 +198,6 @@ def vl_literal(value: Any) -> str:
     return literal(value)
 
 
-def _vl_same(a: Any, b: Any) -> bool:
-    """Equal as the paper compares (raw values), float32-exact."""
-    return _same(a, b)
-
-
 # Default node names of Blender 3.3 where the current Blender names the node differently.
 _NAMES_33 = {"ShaderNodeMixRGB": "Mix", "ShaderNodeValToRGB": "ColorRamp",
              "ShaderNodeTexMusgrave": "Musgrave Texture", "ShaderNodeBsdfVelvet": "Velvet BSDF",
@@ -251,7 +246,7 @@ def _vl_values(var: str, node: GraphNode) -> list[str]:
     inputs = layout.inputs if layout else ()
     defaults = {s.identifier: s.default for s in inputs}
     for ident, value in node.inputs.items():
-        if ident in defaults and _vl_same(value, defaults[ident]):
+        if ident in defaults and _same(value, defaults[ident]):
             continue
         lines.append(f"{var}.inputs[{_index(inputs, ident)}].default_value = {vl_literal(value)}")
     for ident, value in node.outputs.items():
@@ -261,7 +256,7 @@ def _vl_values(var: str, node: GraphNode) -> list[str]:
     props = layout.properties if layout else {}
     for key in sorted(node.attrs):
         value = node.attrs[key]
-        if key not in props or _vl_same(value, props[key].get("default")):
+        if key not in props or _same(value, props[key].get("default")):
             continue
         lines.append(f"{var}.{key} = {vl_literal(value)}")
     if node.ramp is not None:
