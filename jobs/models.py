@@ -6,6 +6,8 @@ from __future__ import annotations
 import msgspec
 
 from matfarm.errors import InputError
+from matfarm.samplers.generation import gen_params
+from matfarm.samplers.registry import ModelChoice
 
 RESULT_SCHEMA_VERSION = 1
 SPEC_SCHEMA_VERSION = 1
@@ -28,6 +30,19 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     p_acc: float = 0.05
     """Probability of accepting a proposal that is not better."""
     sampler: str = "library"
+    """``library`` (embedded), ``hf``, ``vllm`` or ``openai``."""
+    model: str | None = None
+    """Model samplers: the model folder (hf, vllm) or the endpoint's model name (openai)."""
+    adapter: str | None = None
+    """A VLMaterial checkpoint (hf) or a LoRA folder (vllm) applied to ``model``."""
+    prompt: str = "auto"
+    """``finetuned``, ``zero-shot``, ``gpt``; ``auto``: ``gpt`` for openai, else
+    ``finetuned``."""
+    sampling: str = "paper"
+    """Sampling preset (``paper``: 1.0 / 10 / 0.9; ``released``: 0.6 / 50 / 0.9)."""
+    temperature: float | None = None
+    top_k: int | None = None
+    top_p: float | None = None
     metric: str = "auto"
     """Selection metric; ``auto``: ``style`` when VGG19 weights are present, else
     ``texture-swd`` (the chosen name is recorded in the result)."""
@@ -52,7 +67,16 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
         for ok, message in rules:
             if not ok:
                 raise InputError(message)
+        if self.sampler != "library":
+            self.model_choice()
         return self
+
+    def model_choice(self) -> ModelChoice:
+        """The model sampler this spec asks for (InputError when it is unusable)."""
+        return ModelChoice(sampler=self.sampler, model=self.model, adapter=self.adapter,
+                           prompt=self.prompt,
+                           params=gen_params(self.sampling, self.temperature, self.top_k,
+                                             self.top_p)).check()
 
 
 class CandidateRecord(msgspec.Struct, frozen=True, kw_only=True):

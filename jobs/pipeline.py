@@ -50,6 +50,8 @@ class Tried:
     record: CandidateRecord
     source: str
     result: RenderResult
+    response: str | None = None
+    """The model's raw response, when there was one."""
 
 
 @dataclass
@@ -100,7 +102,7 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
     """Stream candidates into the pool until K valid (in sample order) or N tried."""
     start = time.monotonic()
     stream = sampler.stream(request)
-    sources: dict[int, tuple[str, str]] = {}
+    sources: dict[int, tuple[str, str, str | None]] = {}
     done: dict[int, Tried] = {}
     in_flight: set[int] = set()
     limit = max(2, 2 * pool.size)
@@ -119,12 +121,14 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
                 finally:
                     sampler_s += time.monotonic() - t0
                 produced += 1
-                sources[cand.index] = (cand.source, cand.origin)
+                sources[cand.index] = (cand.source, cand.origin, cand.response)
                 if cand.rejected is not None:
                     done[cand.index] = Tried(CandidateRecord(
                         index=cand.index, origin=cand.origin, valid=False,
-                        error_kind="policy", reason=cand.rejected), cand.source,
-                        RenderResult(request_id="", valid=False, error_kind="policy"))
+                        error_kind=cand.error_kind or "policy", reason=cand.rejected),
+                        cand.source, RenderResult(request_id="", valid=False,
+                                                  error_kind=cand.error_kind or "policy"),
+                        cand.response)
                     continue
                 pool.submit(("cand", cand.index),
                             _request(cand.source, settings, f"candidate {cand.index}"))
@@ -138,12 +142,12 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
                 break
             (_, index), res = await pool.next()
             in_flight.discard(index)
-            source, origin = sources[index]
+            source, origin, response = sources[index]
             loss = (await scorer.losses([res.jpeg]))[0] if res.valid else None
             done[index] = Tried(CandidateRecord(
                 index=index, origin=origin, valid=res.valid, error_kind=res.error_kind,
                 reason=res.reason, jpeg_bytes=res.jpeg_bytes, loss=loss, exec_s=res.exec_s,
-                render_s=res.render_s), source, res)
+                render_s=res.render_s), source, res, response)
             n, valid, _ = _prefix(done, spec.k)
             progress("sampling", {"tried": len(done), "valid": sum(
                 t.record.valid for t in done.values()), "n": n, "k": valid,

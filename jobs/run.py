@@ -29,6 +29,8 @@ from matfarm.jobs.pipeline import Progress, Refinement, Sampling, _quiet, mcmc_s
 from matfarm.materials.transpile import to_named, write_program
 from matfarm.samplers.base import SampleRequest
 from matfarm.samplers.library import LibrarySampler
+from matfarm.samplers.registry import model_factory
+from matfarm.settings import load_settings
 from matfarm.workers.protocol import AssetInfo, RenderRequest
 from matfarm.workers.studio import PRESETS, RenderSettings
 
@@ -75,9 +77,13 @@ class Farm:
     cache_dir: Path
     render_settings: RenderSettings | None = None
     """Settings to render with instead of the spec's preset (threads, device...)."""
-    make_sampler: Callable[[Callable[[], Any]], Any] | None = None
-    """Given a sampler factory, the sampler to use (e.g. a Ray replica); ``None``: call the
-    factory here."""
+    make_sampler: Callable[[Callable[[], Any], dict[str, Any]], Any] | None = None
+    """Given a sampler factory and Ray actor options, the sampler to use (e.g. a pool of Ray
+    replicas); ``None``: call the factory here."""
+    settings: Any = None
+    """Process settings (``matfarm.settings.Settings``) for model samplers."""
+    gpus: bool = False
+    """Whether the cluster has GPUs for sampler replicas."""
 
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
@@ -86,9 +92,6 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     spec.check()
     t_start = time.monotonic()
     target = prepare_input(image)
-    if spec.sampler != "library":
-        raise InputError(f"sampler {spec.sampler!r} is not available in this build"
-                         " (available: library)")
     out.mkdir(parents=True, exist_ok=True)
     (out / "input.jpg").write_bytes(target)
     settings = farm.render_settings or PRESETS[spec.preset]
@@ -96,11 +99,18 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     scorer = farm.make_scorer(metric, target)
     timings: dict[str, float] = {}
     t0 = time.monotonic()
-    progress("library", {"state": "start"})
-    index = await build_index(farm.pool, scorer, farm.cache_dir)
-    timings["library_index"] = time.monotonic() - t0
-    factory = functools.partial(LibrarySampler, index, spec.library_top)
-    sampler = farm.make_sampler(factory) if farm.make_sampler else factory()
+    if spec.sampler == "library":
+        progress("library", {"state": "start"})
+        index = await build_index(farm.pool, scorer, farm.cache_dir)
+        timings["library_index"] = time.monotonic() - t0
+        factory, options = functools.partial(LibrarySampler, index, spec.library_top), {}
+    else:
+        factory, options = model_factory(spec.model_choice(), farm.settings or load_settings(),
+                                         farm.gpus)
+    t0 = time.monotonic()
+    progress("sampler", {"state": "start", "sampler": spec.sampler})
+    sampler = farm.make_sampler(factory, options) if farm.make_sampler else factory()
+    timings["sampler_start"] = time.monotonic() - t0
     try:
         sampling = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
                                                                    seed=spec.seed),
@@ -170,3 +180,6 @@ def _write_candidates(out: Path, sampling: Sampling) -> None:
         stem.with_suffix(".py").write_text(t.source, encoding="utf-8")
         if t.result.jpeg:
             stem.with_suffix(".jpg").write_bytes(t.result.jpeg)
+        if t.response is not None:
+            (folder / f"cand_{t.record.index:03d}_response.txt").write_text(t.response,
+                                                                           encoding="utf-8")

@@ -8,6 +8,7 @@ import logging
 import sys
 
 from matfarm import __version__
+from matfarm.commands import model as model_cmd
 from matfarm.commands import mutate as mutate_cmd
 from matfarm.commands import params as params_cmd
 from matfarm.commands import render as render_cmd
@@ -16,7 +17,7 @@ from matfarm.commands import score as score_cmd
 from matfarm.commands import transpile as transpile_cmd
 
 COMMANDS = {"render": render_cmd, "transpile": transpile_cmd, "params": params_cmd,
-            "mutate": mutate_cmd, "score": score_cmd, "run": run_cmd}
+            "mutate": mutate_cmd, "score": score_cmd, "run": run_cmd, "model": model_cmd}
 
 
 def build_parser() -> argparse.ArgumentParser:

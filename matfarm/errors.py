@@ -16,3 +16,7 @@ class InputError(MatfarmError):
 
 class WorkerError(MatfarmError):
     """A render worker process could not be started or talked to."""
+
+
+class SamplerError(MatfarmError):
+    """A sampler backend failed (the model, an endpoint); the message says why."""

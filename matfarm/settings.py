@@ -15,6 +15,14 @@
 | ``MATFARM_TOKENIZER`` | local folder of the LLaMA 3 tokenizer (token budget) | estimate |
 | ``MATFARM_CACHE_DIR`` | cache of library renders and graphs | ``~/.cache/matfarm`` |
 | ``MATFARM_RAY_ADDRESS`` | existing Ray cluster to use (``host:port``) | embedded local Ray |
+| ``MATFARM_HF_DEVICE`` | ``hf`` sampler device: ``auto``, ``cpu``, ``cuda`` | ``auto`` |
+| ``MATFARM_HF_BATCH`` | ``hf`` sampler: candidates per ``generate`` call | 8 |
+| ``MATFARM_VLLM_TP`` | ``vllm`` sampler: tensor-parallel GPUs per replica | 1 |
+| ``MATFARM_SAMPLER_REPLICAS`` | sampler replicas per backend | 1 |
+| ``MATFARM_OPENAI_BASE_URL`` | ``openai`` sampler endpoint (``http://host:port/v1``) | none |
+| ``MATFARM_OPENAI_MODEL`` | ``openai`` sampler default model name | none |
+| ``MATFARM_OPENAI_API_KEY`` | ``openai`` sampler key (``OPENAI_API_KEY`` if unset) | none |
+| ``MATFARM_OPENAI_CONCURRENCY`` | ``openai`` sampler requests in flight per stream | 8 |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
 
@@ -23,7 +31,7 @@ from __future__ import annotations
 import os
 import sys
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from matfarm.errors import ConfigError
 
@@ -58,6 +66,18 @@ class Settings:
     """Cache of library renders and graphs (content-addressed)."""
     ray_address: str | None = None
     """Existing Ray cluster; ``None``: an embedded local Ray."""
+    hf_device: str = "auto"
+    """Device of the ``hf`` sampler."""
+    hf_batch: int = 8
+    """Candidates per ``generate`` call of the ``hf`` sampler."""
+    vllm_tensor_parallel: int = 1
+    """GPUs per ``vllm`` replica."""
+    sampler_replicas: int = 1
+    """Replicas per sampler backend."""
+    openai_base_url: str | None = None
+    openai_model: str | None = None
+    openai_api_key: str | None = field(default=None, repr=False)
+    openai_concurrency: int = 8
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -68,6 +88,13 @@ def _int(env: Mapping[str, str], key: str, default: int) -> int:
         return int(raw)
     except ValueError as err:
         raise ConfigError(f"{key} must be an integer, got {raw!r}") from err
+
+
+def _choice(env: Mapping[str, str], key: str, allowed: tuple[str, ...]) -> str:
+    raw = env.get(key) or allowed[0]
+    if raw not in allowed:
+        raise ConfigError(f"{key} must be one of {', '.join(allowed)}, got {raw!r}")
+    return raw
 
 
 def load_settings(env: Mapping[str, str] | None = None) -> Settings:
@@ -86,6 +113,14 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         tokenizer=env.get("MATFARM_TOKENIZER") or None,
         cache_dir=env.get("MATFARM_CACHE_DIR") or "~/.cache/matfarm",
         ray_address=env.get("MATFARM_RAY_ADDRESS") or None,
+        hf_device=_choice(env, "MATFARM_HF_DEVICE", ("auto", "cpu", "cuda")),
+        hf_batch=_int(env, "MATFARM_HF_BATCH", 8),
+        vllm_tensor_parallel=_int(env, "MATFARM_VLLM_TP", 1),
+        sampler_replicas=_int(env, "MATFARM_SAMPLER_REPLICAS", 1),
+        openai_base_url=env.get("MATFARM_OPENAI_BASE_URL") or None,
+        openai_model=env.get("MATFARM_OPENAI_MODEL") or None,
+        openai_api_key=env.get("MATFARM_OPENAI_API_KEY") or env.get("OPENAI_API_KEY") or None,
+        openai_concurrency=_int(env, "MATFARM_OPENAI_CONCURRENCY", 8),
         hf_cache=_hf_cache(env),
     )
 

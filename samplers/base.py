@@ -21,6 +21,8 @@ class SampleRequest(msgspec.Struct, frozen=True, kw_only=True):
     """At most this many candidates (the job's N)."""
     seed: int = 0
     """Candidate i depends only on (seed, i) and the image, never on timing."""
+    start: int = 0
+    """First index to produce (a stream resumed on another replica starts where it stopped)."""
 
 
 class Candidate(msgspec.Struct, frozen=True, kw_only=True):
@@ -35,6 +37,10 @@ class Candidate(msgspec.Struct, frozen=True, kw_only=True):
     """Where it came from, e.g. ``library:wood/oak_floor_planks`` or ``aug:...#seed``."""
     rejected: str | None = None
     """Set when the sampler's own checks refused the output (it still counts as tried)."""
+    error_kind: str | None = None
+    """The rejection's kind (``syntax`` or ``policy``, as the render contract names them)."""
+    response: str | None = None
+    """A model's raw response, when the program was extracted from one."""
 
 
 class Sampler(Protocol):

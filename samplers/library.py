@@ -66,6 +66,6 @@ class LibrarySampler:
 
     async def stream(self, request: SampleRequest) -> AsyncIterator[Candidate]:
         """Candidates 0..n-1; each variant is computed when asked for."""
-        for i in range(request.n):
+        for i in range(request.start, request.n):
             yield self.candidate(i, request.seed)
             await asyncio.sleep(0)

@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from matfarm.errors import MatfarmError
+from matfarm.samplers.registry import SAMPLERS
 
 THREADS_PER_WORKER = 4
 
@@ -40,7 +41,21 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--mcmc-batch", type=int, default=1,
                    help="proposals per chain per step, rendered in parallel (B)")
     p.add_argument("--p-acc", type=float, default=0.05, help="accept-anyway probability")
-    p.add_argument("--sampler", default="library", choices=("library",))
+    p.add_argument("--sampler", default="library", choices=SAMPLERS,
+                   help="library (embedded), hf (transformers), vllm (GPU), openai (endpoint)")
+    p.add_argument("--model", default=None, metavar="PATH",
+                   help="hf/vllm: local model folder; openai: the endpoint's model name")
+    p.add_argument("--adapter", default=None, metavar="PATH",
+                   help="hf: a VLMaterial checkpoint merged on load; vllm: a LoRA folder")
+    p.add_argument("--prompt", default="auto",
+                   help="finetuned, zero-shot or gpt (auto: gpt for openai, else finetuned)")
+    p.add_argument("--sampling", default="paper",
+                   help="sampling preset: paper (1.0/10/0.9) or released (0.6/50/0.9)")
+    p.add_argument("--temperature", type=float, default=None)
+    p.add_argument("--top-k", type=int, default=None)
+    p.add_argument("--top-p", type=float, default=None)
+    p.add_argument("--sampler-replicas", type=int, default=None,
+                   help="sampler replicas (default: MATFARM_SAMPLER_REPLICAS or 1)")
     p.add_argument("--metric", default="auto",
                    help="selection metric (auto: style with VGG19 weights, else texture-swd)")
     p.add_argument("--preset", default="default", help="render preset")
@@ -72,6 +87,8 @@ class Bars:
         """Progress callback for the pipeline."""
         if stage == "library":
             line = "library  ranking the shipped materials against the image"
+        elif stage == "sampler":
+            line = f"sampler  starting {info['sampler']}"
         elif stage == "sampling":
             line = (f"sampling [{self._bar(info['k'], info['k_target'])}] {info['k']}/"
                     f"{info['k_target']} valid, {info['tried']}/{info['n_max']} tried")
@@ -130,16 +147,21 @@ def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
                                python=env.worker_python, max_nodes=env.max_nodes)
     cache = Path(env.cache_dir).expanduser()
     if args.local:
+        import torch
+
         pool = LocalRenderPool(workers, wsettings)
-        return Farm(pool, lambda m, t: LocalScorer(m, t), cache, render), None
+        return Farm(pool, lambda m, t: LocalScorer(m, t), cache, render, settings=env,
+                    gpus=torch.cuda.is_available()), None
     from matfarm.cluster.connect import ClusterSettings, connect, disconnect
 
     info = connect(ClusterSettings(address=env.ray_address, render_slots=workers))
-    from matfarm.actors.sampler import RemoteSampler
+    from matfarm.actors.sampler import SamplerPool
 
+    replicas = args.sampler_replicas or env.sampler_replicas
     pool = RayRenderPool(workers, wsettings, render_threads=max(1, threads or 1))
     return Farm(pool, lambda m, t: RayScorer(m, t), cache, render,
-                make_sampler=RemoteSampler), disconnect if info.started else None
+                make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=env,
+                gpus=info.resources.get("GPU", 0) > 0), disconnect if info.started else None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -153,11 +175,18 @@ def run(args: argparse.Namespace) -> int:
         spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.mcmc_iters,
                        mcmc_chains=args.mcmc_chains, mcmc_batch=args.mcmc_batch,
                        p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
-                       preset=args.preset, seed=args.seed,
-                       library_top=args.library_top).check()
+                       preset=args.preset, seed=args.seed, library_top=args.library_top,
+                       model=args.model, adapter=args.adapter, prompt=args.prompt,
+                       sampling=args.sampling, temperature=args.temperature,
+                       top_k=args.top_k, top_p=args.top_p).check()
         prepare_input(args.image)  # a bad image fails here, before any worker starts
         if args.workers is not None and args.workers < 1:
             raise MatfarmError("--workers must be at least 1")
+        if args.sampler_replicas is not None and args.sampler_replicas < 1:
+            raise MatfarmError("--sampler-replicas must be at least 1")
+        for path in (args.model, args.adapter):
+            if path and args.sampler in ("hf", "vllm") and not Path(path).is_dir():
+                raise MatfarmError(f"{path}: no such model folder")
     except MatfarmError as err:
         sys.stderr.write(f"matfarm run: {err}\n")
         return 2

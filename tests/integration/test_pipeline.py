@@ -66,10 +66,11 @@ def _strip(value):
 
 
 def _ray_farm(workers, cache, pool_cls=RayRenderPool):
-    from matfarm.actors.sampler import RemoteSampler
+    from matfarm.actors.sampler import SamplerPool
 
     pool = pool_cls(workers, WorkerSettings(render=FAST), render_threads=1)
-    return Farm(pool, lambda m, t: RayScorer(m, t), cache, FAST, make_sampler=RemoteSampler)
+    return Farm(pool, lambda m, t: RayScorer(m, t), cache, FAST,
+                make_sampler=lambda f, o: SamplerPool(f, 1, o))
 
 
 def _run(farm, image, out, spec=SPEC):
