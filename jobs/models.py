@@ -43,6 +43,8 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     temperature: float | None = None
     top_k: int | None = None
     top_p: float | None = None
+    max_tokens: int | None = None
+    """New tokens per candidate (``None``: the preset's 2,048)."""
     metric: str = "auto"
     """Selection metric; ``auto``: ``style`` when VGG19 weights are present, else
     ``texture-swd`` (the chosen name is recorded in the result)."""
@@ -76,7 +78,7 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
         return ModelChoice(sampler=self.sampler, model=self.model, adapter=self.adapter,
                            prompt=self.prompt,
                            params=gen_params(self.sampling, self.temperature, self.top_k,
-                                             self.top_p)).check()
+                                             self.top_p, self.max_tokens)).check()
 
 
 class CandidateRecord(msgspec.Struct, frozen=True, kw_only=True):

@@ -216,14 +216,15 @@ def split_for_vllm(base: Path, checkpoint: Path, out: Path, lora_out: Path,
     config = json.loads((checkpoint / ADAPTER_CONFIG).read_text(encoding="utf-8"))
     report.scale = lora_scale(config)
     modules = dict(model.named_modules())
-    tensors, targets = {}, set()
+    tensors, targets = {}, set()  # targets: full module names (the vision tower has the
+    # same short names as the language model)
     for key, tensor in _load_tensors(path).items():
         m = _LORA.match(_strip(key))
         name = _to_model_name(m["module"], set(modules)) if m else None
         if name is None:
             raise InputError(f"{path}: {key} matches no linear layer of the model")
         tensors[f"{PEFT_PREFIX}{name}.lora_{m['ab']}.weight"] = tensor.to(torch.float32)
-        targets.add(name.rsplit(".", 1)[1])
+        targets.add(name)
     report.lora_pairs = len(tensors) // 2
     lora_out.mkdir(parents=True, exist_ok=True)
     save_file(tensors, str(lora_out / "adapter_model.safetensors"))

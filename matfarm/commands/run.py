@@ -54,6 +54,8 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--temperature", type=float, default=None)
     p.add_argument("--top-k", type=int, default=None)
     p.add_argument("--top-p", type=float, default=None)
+    p.add_argument("--max-tokens", type=int, default=None,
+                   help="new tokens per candidate (default 2048)")
     p.add_argument("--sampler-replicas", type=int, default=None,
                    help="sampler replicas (default: MATFARM_SAMPLER_REPLICAS or 1)")
     p.add_argument("--metric", default="auto",
@@ -178,7 +180,8 @@ def run(args: argparse.Namespace) -> int:
                        preset=args.preset, seed=args.seed, library_top=args.library_top,
                        model=args.model, adapter=args.adapter, prompt=args.prompt,
                        sampling=args.sampling, temperature=args.temperature,
-                       top_k=args.top_k, top_p=args.top_p).check()
+                       top_k=args.top_k, top_p=args.top_p,
+                       max_tokens=args.max_tokens).check()
         prepare_input(args.image)  # a bad image fails here, before any worker starts
         if args.workers is not None and args.workers < 1:
             raise MatfarmError("--workers must be at least 1")

@@ -1,0 +1,258 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Model samplers with a tiny LLaVA-NeXT built and trained here: checkpoint loading and
+merging, the chat template, seeded generation, extraction, and ``matfarm run --sampler hf``
+end to end with N/K accounting when most outputs are invalid. vLLM runs where it can."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from matfarm.errors import InputError
+from matfarm.jobs.run import prepare_input
+from matfarm.samplers.base import SampleRequest
+from matfarm.samplers.checkpoint import PROVENANCE, apply_checkpoint, load_base
+from matfarm.samplers.generation import GenParams
+from matfarm.samplers.hf import HFSampler, HFSettings
+from matfarm.samplers.prompts import FINETUNED
+from tests import tiny_llava
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
+pytest.importorskip("peft", reason="the hf sampler tests need peft (pip install '.[test]')")
+
+
+@pytest.fixture(scope="module")
+def image_jpeg():
+    return prepare_input(EXAMPLE)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory, image_jpeg):
+    """(base folder, checkpoint folder, the trained peft model, a batch of inputs)."""
+    torch.set_num_threads(2)
+    root = tmp_path_factory.mktemp("tiny")
+    base = tiny_llava.build_base(root / "base", image_jpeg, steps=150)
+    peft_model, loss = tiny_llava.train_checkpoint(base, image_jpeg, root / "ckpt", steps=40)
+    assert loss < 0.5, f"the tiny model did not learn its responses (loss {loss})"
+    _, processor = load_base(base, "float32")
+    batch = tiny_llava._batch(processor, image_jpeg, (1, 1, 1, 1, 1))
+    batch.pop("labels")
+    return base, root / "ckpt", peft_model, batch
+
+
+@pytest.fixture(scope="module")
+def merged(tiny, tmp_path_factory):
+    base, ckpt, _, _ = tiny
+    out = tmp_path_factory.mktemp("merged") / "model"
+    proc = subprocess.run([sys.executable, "-m", "matfarm.cli", "model", "merge", str(base),
+                           str(ckpt), "--out", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "LoRA layers: 14 (scale 4)" in proc.stdout
+    return out
+
+
+def _logits(model, batch):
+    with torch.no_grad():
+        return model(**batch).logits
+
+
+def test_merge_equals_peft_merge_and_unload(tiny):
+    base, ckpt, peft_model, batch = tiny
+    model, _ = load_base(base, "float32")
+    before = _logits(model, batch)
+    report = apply_checkpoint(model, ckpt)
+    assert (report.projector_tensors, report.lora_pairs, report.scale) == (4, 14, 4.0)
+    reference = _logits(peft_model.merge_and_unload(), batch)
+    ours = _logits(model, batch)
+    assert (ours - before).abs().max() > 1e-2  # the checkpoint changes the model
+    assert torch.allclose(ours, reference, atol=1e-4), (ours - reference).abs().max()
+
+
+def test_merge_command_writes_a_plain_checkpoint(tiny, merged):
+    base, ckpt, _, batch = tiny
+    loaded, _ = load_base(merged, "float32")
+    reference, _ = load_base(base, "float32")
+    apply_checkpoint(reference, ckpt)
+    assert torch.allclose(_logits(loaded, batch), _logits(reference, batch), atol=1e-5)
+    record = json.loads((merged / PROVENANCE).read_text())
+    assert set(record["sha256"]) == {"base_model.bin", "adapter_model.bin"}
+    again = subprocess.run([sys.executable, "-m", "matfarm.cli", "model", "merge", str(base),
+                            str(ckpt), "--out", str(merged)], capture_output=True, text=True)
+    assert again.returncode == 2 and "not empty" in again.stderr
+
+
+def test_split_for_vllm_is_a_loadable_peft_adapter(tiny, tmp_path):
+    from peft import PeftModel
+
+    from matfarm.samplers.checkpoint import split_for_vllm
+
+    base, ckpt, _, batch = tiny
+    split_for_vllm(base, ckpt, tmp_path / "base", tmp_path / "lora", "float32")
+    config = json.loads((tmp_path / "lora" / "adapter_config.json").read_text())
+    assert config["task_type"] == "CAUSAL_LM" and config["r"] == 8
+    with_projector, _ = load_base(tmp_path / "base", "float32")
+    served = PeftModel.from_pretrained(with_projector, str(tmp_path / "lora")).merge_and_unload()
+    reference, _ = load_base(base, "float32")
+    apply_checkpoint(reference, ckpt)
+    assert torch.allclose(_logits(served, batch), _logits(reference, batch), atol=1e-4)
+
+
+def test_bad_checkpoints_are_refused(tiny, tmp_path):
+    base, ckpt, _, _ = tiny
+    model, _ = load_base(base, "float32")
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    weights = torch.load(ckpt / "base_model.bin", weights_only=True)
+    key = next(iter(weights))
+    torch.save({key: torch.zeros(3, 3)}, bad / "base_model.bin")
+    with pytest.raises(InputError, match="shape"):
+        apply_checkpoint(model, bad)
+
+    class Payload:  # a pickle that would run code when loaded without weights_only
+        def __reduce__(self):
+            return (os.system, ("touch " + str(tmp_path / "pwned"),))
+
+    torch.save({key: Payload()}, bad / "base_model.bin")
+    with pytest.raises(InputError, match="not a tensor file"):
+        apply_checkpoint(model, bad)
+    assert not (tmp_path / "pwned").exists()
+    (bad / "base_model.bin").unlink()
+    adapter = torch.load(ckpt / "adapter_model.bin", weights_only=True)
+    adapter["base_model.model.language_model.lm_head.weight"] = torch.zeros(2, 2)
+    torch.save(adapter, bad / "adapter_model.bin")
+    (bad / "adapter_config.json").write_text((ckpt / "adapter_config.json").read_text())
+    with pytest.raises(InputError, match="not a LoRA"):
+        apply_checkpoint(model, bad)
+    with pytest.raises(InputError, match="neither"):
+        apply_checkpoint(model, tmp_path)
+
+
+def _stream(sampler, image_jpeg, **kw):
+    async def go():
+        return [c async for c in sampler.stream(SampleRequest(image_jpeg=image_jpeg, **kw))]
+    return asyncio.run(go())
+
+
+def test_prompt_is_the_training_prompt_with_no_system_message(merged, image_jpeg):
+    sampler = HFSampler(HFSettings(model=str(merged)))
+    text = sampler.prompt_text
+    assert text == ("<|begin_of_text|><|start_header_id|>user<|end_header_id|>\n\n<image>\n"
+                    f"{FINETUNED}<|eot_id|><|start_header_id|>assistant<|end_header_id|>\n\n")
+    ids = sampler._inputs(image_jpeg, 1)["input_ids"][0].tolist()
+    assert ids.count(sampler.tokenizer.bos_token_id) == 1 and ids[0] == \
+        sampler.tokenizer.bos_token_id
+
+
+def test_seeded_generation_is_reproducible_and_batch_independent(merged, image_jpeg):
+    params = GenParams(max_tokens=96)
+    by4 = HFSampler(HFSettings(model=str(merged), params=params, batch=4))
+    by3 = HFSampler(HFSettings(model=str(merged), params=params, batch=3))
+    first = _stream(by4, image_jpeg, n=8, seed=5)
+    assert [c.index for c in first] == list(range(8))
+    assert [c.response for c in _stream(by4, image_jpeg, n=8, seed=5)] == \
+        [c.response for c in first]
+    assert [c.response for c in _stream(by3, image_jpeg, n=8, seed=5)] == \
+        [c.response for c in first]
+    resumed = _stream(by3, image_jpeg, n=8, seed=5, start=5)
+    assert [c.response for c in resumed] == [c.response for c in first[5:]]
+    other = _stream(by4, image_jpeg, n=8, seed=6)
+    assert [c.response for c in other] != [c.response for c in first]
+    # What the tiny model learnt: each response is one of the trained ones, typed as such.
+    kinds = {r: k for r, k in tiny_llava.RESPONSES}
+    outcomes = [kinds.get(c.response) for c in first + other]
+    assert None not in outcomes, [c.response for c in first + other]
+    for c in first + other:
+        expected = kinds[c.response]
+        assert c.error_kind == (expected if expected in ("syntax", "policy") else None)
+
+
+def _run(args, out):
+    env = {**os.environ, "MATFARM_CACHE_DIR": str(out.parent / "cache")}
+    proc = subprocess.run([sys.executable, "-m", "matfarm.cli", "run", str(EXAMPLE),
+                           "--sampler", "hf", *args, "--out", str(out)],
+                          capture_output=True, text=True, env=env, timeout=600)
+    result = json.loads((out / "result.json").read_text()) if (out / "result.json").exists() \
+        else None
+    return proc, result
+
+
+@pytest.mark.blender
+@pytest.mark.ray
+def test_run_with_the_hf_sampler_end_to_end(tiny, merged, tmp_path):
+    base, ckpt, _, _ = tiny
+    args = ["--n", "16", "--k", "3", "--mcmc-iters", "2", "--seed", "3"]
+    proc, result = _run(["--model", str(merged), *args], tmp_path / "ray")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    cands = result["candidates"]
+    valid = [c["index"] for c in cands if c["valid"]]
+    # Sequential accounting: n ends at the K-th valid candidate (or at N), k/n.
+    assert result["k"] == len(valid) >= 1 and result["n"] == len(cands)
+    assert result["n"] == (valid[-1] + 1 if len(valid) == 3 else 16)
+    assert result["correctness"] == pytest.approx(result["k"] / result["n"])
+    assert result["n"] >= 2 * result["k"]  # most of this model's outputs are invalid
+    kinds = {c["error_kind"] for c in cands if not c["valid"]}
+    assert kinds <= {"syntax", "policy", "runtime"} and kinds & {"syntax", "policy"}
+    assert all(c["origin"].startswith("hf:model#3.") for c in cands)
+    folder = tmp_path / "ray" / "candidates"
+    for c in cands:
+        response = (folder / f"cand_{c['index']:03d}_response.txt").read_text()
+        assert response.strip()
+    assert result["best"] is not None and (tmp_path / "ray" / "best.blend").stat().st_size
+    # The same job in one process, the checkpoint merged on load: the same candidates.
+    proc, local = _run(["--model", str(base), "--adapter", str(ckpt), *args, "--local"],
+                       tmp_path / "local")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    strip = [(c["index"], c["valid"], c["error_kind"]) for c in cands]
+    assert [(c["index"], c["valid"], c["error_kind"]) for c in local["candidates"]] == strip
+
+
+@pytest.mark.blender
+def test_a_model_that_writes_no_valid_program(tiny, tmp_path, image_jpeg):
+    random_base = tiny_llava.build_base(tmp_path / "random", image_jpeg, steps=0)
+    proc, result = _run(["--model", str(random_base), "--n", "4", "--k", "2", "--mcmc-iters",
+                         "3", "--max-tokens", "32", "--local"], tmp_path / "out")
+    assert proc.returncode == 1, proc.stderr[-2000:]
+    assert (result["n"], result["k"], result["selected"], result["best"]) == (4, 0, None, None)
+    assert all(not c["valid"] and c["error_kind"] for c in result["candidates"])
+
+
+def test_bad_model_choices_fail_before_any_work(tmp_path):
+    cases = [(["--model", str(tmp_path / "missing")], "no such model folder"),
+             ([], "needs a model folder"),
+             (["--model", str(tmp_path), "--sampling", "wild"], "unknown sampling preset"),
+             (["--model", str(tmp_path), "--prompt", "chatty"], "unknown prompt"),
+             (["--model", str(tmp_path), "--top-p", "0"], "top_p")]
+    for args, message in cases:
+        proc, _ = _run(args, tmp_path / "out")
+        assert proc.returncode == 2 and message in proc.stderr, (args, proc.stderr)
+
+
+def _vllm_ready() -> str | None:
+    try:
+        import vllm  # noqa: F401
+    except ImportError:
+        return "vllm is not installed (it needs a CUDA machine)"
+    return None if torch.cuda.is_available() else "no CUDA GPU"
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(_vllm_ready() is not None, reason=str(_vllm_ready()))
+def test_vllm_sampler_on_the_tiny_model(merged, image_jpeg):
+    from matfarm.samplers.vllm_backend import VLLMSampler, VLLMSettings
+
+    sampler = VLLMSampler(VLLMSettings(model=str(merged), params=GenParams(max_tokens=96),
+                                       max_model_len=1024, gpu_memory_utilization=0.3))
+    first = _stream(sampler, image_jpeg, n=6, seed=5)
+    assert [c.index for c in first] == list(range(6))
+    assert [c.response for c in _stream(sampler, image_jpeg, n=6, seed=5)] == \
+        [c.response for c in first]
+    kinds = {r for r, _ in tiny_llava.RESPONSES}
+    assert sum(c.response in kinds for c in first) >= 4
