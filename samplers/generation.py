@@ -40,6 +40,17 @@ class GenParams(msgspec.Struct, frozen=True, kw_only=True):
         return self
 
 
+class ModelSettings(msgspec.Struct, frozen=True, kw_only=True):
+    """What every local-model backend (hf, vllm) loads and how it samples."""
+
+    model: str
+    """Local model folder (config, weights, processor)."""
+    adapter: str | None = None
+    """hf: a VLMaterial checkpoint merged on load; vllm: a LoRA folder in peft format."""
+    prompt: str = "finetuned"
+    params: GenParams = GenParams()
+
+
 PRESETS = {"paper": GenParams(), "released": GenParams(temperature=0.6, top_k=50, top_p=0.9)}
 
 

@@ -23,24 +23,16 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Any
 
-import msgspec
-
 from matfarm.errors import InputError
 from matfarm.samplers.base import Candidate, SampleRequest
 from matfarm.samplers.extract import screen
-from matfarm.samplers.generation import GenParams, candidate_seed
+from matfarm.samplers.generation import GenParams, ModelSettings, candidate_seed
 from matfarm.samplers.prompts import check_prompt, conversation
 
 
-class HFSettings(msgspec.Struct, frozen=True, kw_only=True):
-    """What the ``hf`` sampler loads and how it samples."""
+class HFSettings(ModelSettings, frozen=True, kw_only=True):
+    """The ``hf`` sampler's model, prompt and sampling, and how it runs."""
 
-    model: str
-    """Local LLaVA-NeXT folder (config, weights, processor)."""
-    adapter: str | None = None
-    """VLMaterial checkpoint folder merged on load (``base_model.bin``/``adapter_model.*``)."""
-    prompt: str = "finetuned"
-    params: GenParams = GenParams()
     batch: int = 8
     """Candidates per ``generate`` call."""
     device: str = "auto"

@@ -25,24 +25,16 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Any
 
-import msgspec
-
 from matfarm.errors import ConfigError, InputError, SamplerError
 from matfarm.samplers.base import Candidate, SampleRequest
 from matfarm.samplers.extract import screen
-from matfarm.samplers.generation import GenParams, candidate_seed
+from matfarm.samplers.generation import GenParams, ModelSettings, candidate_seed
 from matfarm.samplers.prompts import check_prompt, conversation
 
 
-class VLLMSettings(msgspec.Struct, frozen=True, kw_only=True):
-    """What a vLLM replica loads and how it samples."""
+class VLLMSettings(ModelSettings, frozen=True, kw_only=True):
+    """A vLLM replica's model, prompt and sampling, and its engine settings."""
 
-    model: str
-    """Local model folder."""
-    adapter: str | None = None
-    """A LoRA adapter folder in peft format (vLLM's LoRA path)."""
-    prompt: str = "finetuned"
-    params: GenParams = GenParams()
     tensor_parallel: int = 1
     max_model_len: int = 8192
     """Prompt (about 2,900 tokens with the image) plus 2,048 new tokens must fit."""

@@ -256,3 +256,52 @@ def test_vllm_sampler_on_the_tiny_model(merged, image_jpeg):
         [c.response for c in first]
     kinds = {r for r, _ in tiny_llava.RESPONSES}
     assert sum(c.response in kinds for c in first) >= 4
+
+
+@pytest.mark.blender
+def test_run_with_the_openai_sampler_against_a_local_endpoint(tmp_path):
+    import threading
+    from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+    answers = [f"```python\n{tiny_llava.VALID}```", "No code today.",
+               f"```python\n{tiny_llava.VALID}```"]
+    seen = []
+
+    class Endpoint(BaseHTTPRequestHandler):
+        def do_POST(self):  # noqa: N802
+            body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+            seen.append((self.path, self.headers.get("Authorization"), body))
+            text = answers[len(seen) - 1] if len(seen) <= len(answers) else "no"
+            reply = json.dumps({"choices": [{"message": {"role": "assistant", "content": text},
+                                             "finish_reason": "stop"}]}).encode()
+            self.send_response(200)
+            self.send_header("Content-Type", "application/json")
+            self.send_header("Content-Length", str(len(reply)))
+            self.end_headers()
+            self.wfile.write(reply)
+
+        def log_message(self, *args):
+            pass
+
+    server = ThreadingHTTPServer(("127.0.0.1", 0), Endpoint)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    env = {**os.environ, "MATFARM_OPENAI_BASE_URL": f"http://127.0.0.1:{server.server_port}/v1",
+           "MATFARM_OPENAI_API_KEY": "sk-test", "MATFARM_OPENAI_CONCURRENCY": "1",
+           "MATFARM_CACHE_DIR": str(tmp_path / "cache")}
+    try:
+        proc = subprocess.run([sys.executable, "-m", "matfarm.cli", "run", str(EXAMPLE),
+                               "--sampler", "openai", "--model", "served", "--n", "5", "--k",
+                               "2", "--mcmc-iters", "0", "--local", "--out",
+                               str(tmp_path / "out")], capture_output=True, text=True, env=env,
+                              timeout=600)
+    finally:
+        server.shutdown()
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    result = json.loads((tmp_path / "out" / "result.json").read_text())
+    assert [(c["valid"], c["error_kind"]) for c in result["candidates"]] == \
+        [(True, None), (False, "syntax"), (True, None)]
+    assert (result["n"], result["k"]) == (3, 2)
+    path, auth, body = seen[0]
+    assert path == "/v1/chat/completions" and auth == "Bearer sk-test"
+    assert body["model"] == "served" and body["messages"][0]["role"] == "system"
+    assert "sk-test" not in proc.stderr + proc.stdout
