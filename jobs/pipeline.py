@@ -24,6 +24,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+import msgspec
 import numpy as np
 
 from matfarm.actors.pool import RenderPool
@@ -98,8 +99,13 @@ def _prefix(done: dict[int, Tried], k: int) -> tuple[int, int, bool]:
 
 async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
                        pool: RenderPool, scorer: Any, settings: RenderSettings,
-                       progress: Progress = _quiet) -> Sampling:
-    """Stream candidates into the pool until K valid (in sample order) or N tried."""
+                       progress: Progress = _quiet,
+                       on_tried: Callable[[Tried], None] | None = None) -> Sampling:
+    """Stream candidates into the pool until K valid (in sample order) or N tried.
+
+    ``on_tried`` sees every finished candidate as it finishes (surplus ones included);
+    ``progress`` gets ``("sampling", counts + the candidate's record)`` for each.
+    """
     start = time.monotonic()
     stream = sampler.stream(request)
     sources: dict[int, tuple[str, str, str | None]] = {}
@@ -129,6 +135,7 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
                         cand.source, RenderResult(request_id="", valid=False,
                                                   error_kind=cand.error_kind or "policy"),
                         cand.response)
+                    _report(done[cand.index], done, spec, progress, on_tried)
                     continue
                 pool.submit(("cand", cand.index),
                             _request(cand.source, settings, f"candidate {cand.index}"))
@@ -148,10 +155,7 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
                 index=index, origin=origin, valid=res.valid, error_kind=res.error_kind,
                 reason=res.reason, jpeg_bytes=res.jpeg_bytes, loss=loss, exec_s=res.exec_s,
                 render_s=res.render_s), source, res, response)
-            n, valid, _ = _prefix(done, spec.k)
-            progress("sampling", {"tried": len(done), "valid": sum(
-                t.record.valid for t in done.values()), "n": n, "k": valid,
-                "k_target": spec.k, "n_max": spec.n})
+            _report(done[index], done, spec, progress, on_tried)
     finally:
         await stream.aclose()
     n, k, _ = _prefix(done, spec.k)
@@ -162,6 +166,16 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
     return Sampling(tried=tried, n=n, k=k, selected=selected,
                     wall_s=time.monotonic() - start, sampler_s=sampler_s,
                     render_s=sum(t.record.render_s for t in tried))
+
+
+def _report(tried: Tried, done: dict[int, Tried], spec: JobSpec, progress: Progress,
+            on_tried: Callable[[Tried], None] | None) -> None:
+    if on_tried is not None:
+        on_tried(tried)
+    n, valid, _ = _prefix(done, spec.k)
+    progress("sampling", {"tried": len(done), "valid": sum(
+        t.record.valid for t in done.values()), "n": n, "k": valid, "k_target": spec.k,
+        "n_max": spec.n, "candidate": msgspec.to_builtins(tried.record)})
 
 
 @dataclass
@@ -218,9 +232,11 @@ async def mcmc_stage(spec: JobSpec, graph: MaterialGraph, loss: float, jpeg: byt
         valid = [i for i in order if results[i].valid]
         losses = dict(zip(valid, await scorer.losses([results[i].jpeg for i in valid]),
                           strict=True))
+        first = len(out.proposals)
         _step(out, chains, t, batch, results, losses, spec.p_acc)
         progress("mcmc", {"done": len(out.proposals), "total": budget,
-                          "best_loss": out.best_loss, "start_loss": loss})
+                          "best_loss": out.best_loss, "start_loss": loss,
+                          "proposals": msgspec.to_builtins(out.proposals[first:])})
     out.wall_s = time.monotonic() - start
     return out
 

@@ -25,7 +25,15 @@ from matfarm.actors.pool import RenderPool
 from matfarm.errors import InputError
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.models import Best, JobResult, JobSpec
-from matfarm.jobs.pipeline import Progress, Refinement, Sampling, _quiet, mcmc_stage, sample_stage
+from matfarm.jobs.pipeline import (
+    Progress,
+    Refinement,
+    Sampling,
+    Tried,
+    _quiet,
+    mcmc_stage,
+    sample_stage,
+)
 from matfarm.materials.transpile import to_named, write_program
 from matfarm.samplers.base import SampleRequest
 from matfarm.samplers.library import LibrarySampler
@@ -112,9 +120,12 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     sampler = farm.make_sampler(factory, options) if farm.make_sampler else factory()
     timings["sampler_start"] = time.monotonic() - t0
     try:
+        folder = out / "candidates"
+        folder.mkdir(exist_ok=True)
         sampling = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
                                                                    seed=spec.seed),
-                                      farm.pool, scorer, settings, progress)
+                                      farm.pool, scorer, settings, progress,
+                                      functools.partial(_write_candidate, folder))
     finally:
         if hasattr(sampler, "close"):
             sampler.close()
@@ -172,14 +183,23 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
                 vlmaterial_approximations=notes)
 
 
+def _write_candidate(folder: Path, t: Tried) -> None:
+    """One finished candidate's program, render and response (as soon as it finishes)."""
+    stem = folder / f"cand_{t.record.index:03d}"
+    stem.with_suffix(".py").write_text(t.source, encoding="utf-8")
+    if t.result.jpeg:
+        stem.with_suffix(".jpg").write_bytes(t.result.jpeg)
+    if t.response is not None:
+        (folder / f"cand_{t.record.index:03d}_response.txt").write_text(t.response,
+                                                                       encoding="utf-8")
+
+
 def _write_candidates(out: Path, sampling: Sampling) -> None:
+    """Keep exactly the counted candidates' files (surplus ones rendered past n go)."""
     folder = out / "candidates"
     folder.mkdir(exist_ok=True)
+    for path in folder.glob("cand_*"):
+        if int(path.name[5:8]) >= sampling.n:
+            path.unlink()
     for t in sampling.tried:
-        stem = folder / f"cand_{t.record.index:03d}"
-        stem.with_suffix(".py").write_text(t.source, encoding="utf-8")
-        if t.result.jpeg:
-            stem.with_suffix(".jpg").write_bytes(t.result.jpeg)
-        if t.response is not None:
-            (folder / f"cand_{t.record.index:03d}_response.txt").write_text(t.response,
-                                                                           encoding="utf-8")
+        _write_candidate(folder, t)
