@@ -7,3 +7,17 @@ SAMPLER_GPU = "matfarm_sampler_gpu"
 """A GPU a sampler replica (vLLM, transformers) may use."""
 SCORER_SLOT = "matfarm_scorer_slot"
 """A scorer replica (metrics in torch, CPU or GPU)."""
+
+THREADS_PER_WORKER = 4
+"""Default: one Blender render worker per this many cores."""
+
+
+def worker_plan(cpus: int, workers: int | None = None) -> tuple[int, int]:
+    """(render workers, render threads per worker; 0 = every core) for ``cpus`` cores.
+
+    A 1-thread Cycles render keeps a second core busy waiting (BENCHMARKS.md), so a worker
+    that would get one core renders with every core instead.
+    """
+    workers = workers or max(1, cpus // THREADS_PER_WORKER)
+    threads = cpus // workers if cpus // workers >= 2 else 0
+    return workers, threads

@@ -92,6 +92,8 @@ class Farm:
     """Process settings (``matfarm.settings.Settings``) for model samplers."""
     gpus: bool = False
     """Whether the cluster has GPUs for sampler replicas."""
+    threads: int | None = None
+    """Render threads to use with the spec's preset (when ``render_settings`` is None)."""
 
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
@@ -103,8 +105,20 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     out.mkdir(parents=True, exist_ok=True)
     (out / "input.jpg").write_bytes(target)
     settings = farm.render_settings or PRESETS[spec.preset]
+    if farm.render_settings is None and farm.threads is not None:
+        settings = settings.replace(threads=farm.threads)
     metric = choose_metric(spec.metric)
     scorer = farm.make_scorer(metric, target)
+    try:
+        return await _run(image, spec, farm, out, progress, target, settings, scorer, t_start)
+    finally:
+        if hasattr(scorer, "close"):
+            scorer.close()
+
+
+async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Progress,
+               target: bytes, settings: RenderSettings, scorer: Any,
+               t_start: float) -> JobResult:
     timings: dict[str, float] = {}
     t0 = time.monotonic()
     if spec.sampler == "library":

@@ -14,10 +14,15 @@ from matfarm.commands import params as params_cmd
 from matfarm.commands import render as render_cmd
 from matfarm.commands import run as run_cmd
 from matfarm.commands import score as score_cmd
+from matfarm.commands import serve as serve_cmd
+from matfarm.commands import submit as submit_cmd
+from matfarm.commands import token as token_cmd
 from matfarm.commands import transpile as transpile_cmd
 
 COMMANDS = {"render": render_cmd, "transpile": transpile_cmd, "params": params_cmd,
-            "mutate": mutate_cmd, "score": score_cmd, "run": run_cmd, "model": model_cmd}
+            "mutate": mutate_cmd, "score": score_cmd, "run": run_cmd, "model": model_cmd,
+            "serve": serve_cmd, "runner": serve_cmd, "submit": submit_cmd, "status": submit_cmd,
+            "token": token_cmd}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -23,6 +23,11 @@
 | ``MATFARM_OPENAI_MODEL`` | ``openai`` sampler default model name | none |
 | ``MATFARM_OPENAI_API_KEY`` | ``openai`` sampler key (``OPENAI_API_KEY`` if unset) | none |
 | ``MATFARM_OPENAI_CONCURRENCY`` | ``openai`` sampler requests in flight per stream | 8 |
+| ``MATFARM_REDIS_URL`` | Redis of the job service; unset: ``matfarm serve`` starts one | local |
+| ``MATFARM_DATA_DIR`` | service data: artifacts, local Redis files | ``~/.local/share/matfarm`` |
+| ``MATFARM_MODELS_DIR`` | models the service may serve (jobs name a subfolder) | none |
+| ``MATFARM_RECLAIM_MS`` | a job idle this long in a dead runner's hands is taken over | 30000 |
+| ``MATFARM_TOKEN`` | API token for ``matfarm submit`` / ``status`` | none |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
 
@@ -78,6 +83,12 @@ class Settings:
     openai_model: str | None = None
     openai_api_key: str | None = field(default=None, repr=False)
     openai_concurrency: int = 8
+    redis_url: str | None = None
+    """Redis of the job service; ``None``: the local one ``matfarm serve`` manages."""
+    data_dir: str = "~/.local/share/matfarm"
+    models_dir: str | None = None
+    api_token: str | None = field(default=None, repr=False)
+    reclaim_ms: int = 30000
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -121,6 +132,11 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         openai_model=env.get("MATFARM_OPENAI_MODEL") or None,
         openai_api_key=env.get("MATFARM_OPENAI_API_KEY") or env.get("OPENAI_API_KEY") or None,
         openai_concurrency=_int(env, "MATFARM_OPENAI_CONCURRENCY", 8),
+        redis_url=env.get("MATFARM_REDIS_URL") or None,
+        data_dir=env.get("MATFARM_DATA_DIR") or "~/.local/share/matfarm",
+        models_dir=env.get("MATFARM_MODELS_DIR") or None,
+        api_token=env.get("MATFARM_TOKEN") or None,
+        reclaim_ms=_int(env, "MATFARM_RECLAIM_MS", 30000),
         hf_cache=_hf_cache(env),
     )
 

@@ -26,8 +26,6 @@ from typing import Any
 from matfarm.errors import MatfarmError
 from matfarm.samplers.registry import SAMPLERS
 
-THREADS_PER_WORKER = 4
-
 
 def add_parser(sub: Any, name: str) -> None:
     """Register the subcommand."""
@@ -134,16 +132,13 @@ def _summary(result: Any, out: Path) -> str:
 def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
     from matfarm.actors.pool import LocalRenderPool, RayRenderPool
     from matfarm.actors.scorer import LocalScorer, RayScorer
+    from matfarm.cluster.resources import worker_plan
     from matfarm.jobs.run import Farm
     from matfarm.settings import load_settings
     from matfarm.workers.supervisor import WorkerSettings
 
     env = load_settings()
-    cpus = os.cpu_count() or 1
-    workers = args.workers or max(1, cpus // THREADS_PER_WORKER)
-    # A 1-thread Cycles render keeps a second core busy waiting (BENCHMARKS.md), so a
-    # worker that would get one core renders with every core instead.
-    threads = cpus // workers if cpus // workers >= 2 else 0
+    workers, threads = worker_plan(os.cpu_count() or 1, args.workers)
     render = settings.replace(threads=threads)
     wsettings = WorkerSettings(render=render, group_library=env.node_groups,
                                python=env.worker_python, max_nodes=env.max_nodes)

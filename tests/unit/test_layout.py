@@ -11,7 +11,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PACKAGES = ["matfarm", "materials", "workers", "scoring", "cluster", "actors", "samplers", "jobs"]
+PACKAGES = ["matfarm", "materials", "workers", "scoring", "cluster", "actors", "samplers", "jobs",
+            "api"]
 LAYERS = ["materials", "workers", "actors", "jobs", "api"]  # each may import only leftwards
 
 

@@ -1,0 +1,355 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The HTTP API (FastAPI): jobs, progress events, artifacts, cluster, health and metrics.
+
+The contract is docs/api.md; OpenAPI is served at ``/openapi.json``. Every route but
+``/healthz``, ``/readyz`` and the static UI needs a bearer token; users see only their own
+jobs (another user's job is a 404, as a missing one is), ``/v1/cluster*`` and ``/metrics``
+need the operator role. Uploads are checked (size, format, pixel count, integrity) and specs
+validated before anything is stored, so bad input gets a 4xx and queues nothing.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import re
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import msgspec
+from fastapi import APIRouter, Depends, FastAPI, File, Form, Header, Request, UploadFile
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
+from fastapi.staticfiles import StaticFiles
+
+from matfarm.api.runner import DOWNLOADS, artifact_names
+from matfarm.api.uploads import UploadLimits, check_image
+from matfarm.errors import InputError, MatfarmError
+from matfarm.jobs.keys import PRIORITIES
+from matfarm.jobs.models import JobSpec
+from matfarm.jobs.store import RENDER_BUCKETS, STATES, TERMINAL, JobRecord, JobStore
+
+STATIC = Path(__file__).parent / "static"
+CANDIDATE_FILE = re.compile(r"^candidates/cand_\d{3}(\.jpg|\.py|_response\.txt)$")
+MAX_SPEC_BYTES = 16384
+
+
+@dataclass(frozen=True)
+class ApiSettings:
+    """How the API checks what it is given."""
+
+    limits: UploadLimits = UploadLimits()
+    models_dir: str | None = None
+    """Folder whose subfolders are the models jobs may name (``model`` is a name, not a
+    path)."""
+    runner_stale_s: float = 15.0
+
+
+class ApiError(Exception):
+    """An error with its HTTP status and code, sent as JSON."""
+
+    def __init__(self, status: int, code: str, message: str) -> None:
+        super().__init__(message)
+        self.status, self.code, self.message = status, code, message
+
+
+class SpecIn(JobSpec, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """A job spec as the API takes it (JobSpec plus the queue priority)."""
+
+    priority: str = "normal"
+
+
+def _view(rec: JobRecord, store: JobStore) -> dict[str, Any]:
+    out = msgspec.to_builtins(rec)
+    out.pop("image", None)
+    folder = store.folder(rec.id)
+    out["artifacts"] = artifact_names(folder) if folder.is_dir() else []
+    return out
+
+
+class Context:
+    """What every route needs: the store, the settings, and the checks they share."""
+
+    def __init__(self, store: JobStore, settings: ApiSettings) -> None:
+        self.store, self.settings = store, settings
+
+    def own(self, job_id: str, who: tuple[str, str]) -> JobRecord:
+        """The job, if ``who`` may see it (a 404 otherwise, also for others' jobs)."""
+        try:
+            rec = self.store.get(job_id) if self.store.folder(job_id) else None
+        except InputError:
+            rec = None
+        if rec is None or (rec.owner != who[0] and who[1] != "operator"):
+            raise ApiError(404, "not_found", f"no job {job_id}")
+        return rec
+
+    def spec_from(self, text: str | None) -> tuple[JobSpec, str]:
+        """A checked spec and priority from the form field."""
+        raw = (text or "{}").encode()
+        if len(raw) > MAX_SPEC_BYTES:
+            raise ApiError(413, "too_large", "the spec is too large")
+        try:
+            given = msgspec.json.decode(raw, type=SpecIn)
+        except msgspec.ValidationError as err:
+            raise ApiError(422, "invalid_spec", f"spec: {err}") from err
+        except msgspec.DecodeError as err:
+            raise ApiError(400, "invalid_spec", f"spec is not JSON: {err}") from err
+        if given.priority not in PRIORITIES:
+            raise ApiError(422, "invalid_spec",
+                           f"priority must be one of {', '.join(PRIORITIES)}")
+        spec = JobSpec(**{f: getattr(given, f) for f in JobSpec.__struct_fields__})
+        if spec.sampler != "library":
+            spec = msgspec.structs.replace(spec, model=self.model_path(spec.model),
+                                           adapter=self.model_path(spec.adapter))
+        try:
+            spec.check()
+        except InputError as err:
+            raise ApiError(422, "invalid_spec", str(err)) from err
+        return spec, given.priority
+
+    def model_path(self, name: str | None) -> str | None:
+        """The server's folder for a model name (never a path from the request)."""
+        if name is None:
+            return None
+        if not self.settings.models_dir:
+            raise ApiError(422, "invalid_spec", "this server serves no models"
+                           " (MATFARM_MODELS_DIR is not set)")
+        if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}", name) or ".." in name:
+            raise ApiError(422, "invalid_spec", "a model is named by its folder name under"
+                           " the server's models folder, not by a path")
+        path = Path(self.settings.models_dir) / name
+        if not path.is_dir():
+            raise ApiError(422, "invalid_spec", f"no model named {name!r} on this server")
+        return str(path)
+
+    def cluster_state(self) -> dict[str, Any]:
+        """Live runners, workers, utilisation, queue depth and jobs by state."""
+        store = self.store
+        runners = [r for r in store.runners()
+                   if time.time() - r.get("time", 0) < self.settings.runner_stale_s]
+        workers = sum(r["workers"] for r in runners)
+        busy = sum(r["busy"] for r in runners)
+        return {"runners": runners, "workers": workers, "busy": busy,
+                "utilisation": busy / workers if workers else 0.0,
+                "desired_workers": store.pool_target(), "queue_depth": store.queue_depth(),
+                "jobs_by_state": store.counts()}
+
+    async def events(self, job_id: str, cursor: str) -> Any:
+        """Server-sent events from ``cursor`` until the job has ended."""
+        while True:
+            found = await asyncio.to_thread(self.store.events, job_id, cursor, 2000)
+            for eid, stage, data in found:
+                cursor = eid
+                yield f"id: {eid}\nevent: {stage}\ndata: {json.dumps(data)}\n\n"
+                if stage == "state" and data.get("state") in TERMINAL:
+                    return
+            if not found:
+                rec = self.store.get(job_id)
+                if rec is None or rec.state in TERMINAL:
+                    return
+                yield ": keep-alive\n\n"
+
+
+router = APIRouter()
+
+
+def ctx(request: Request) -> Context:
+    """The app's context (a FastAPI dependency)."""
+    return request.app.state.ctx
+
+
+def caller(request: Request, authorization: str | None = Header(default=None)
+           ) -> tuple[str, str]:
+    """(owner, role) of the bearer token; 401 without a valid one."""
+    if not authorization or not authorization.startswith("Bearer "):
+        raise ApiError(401, "unauthorized", "an API token is needed (Authorization:"
+                       " Bearer <token>)")
+    found = ctx(request).store.lookup_token(authorization[len("Bearer "):].strip())
+    if found is None:
+        raise ApiError(401, "unauthorized", "unknown API token")
+    return found
+
+
+def operator(who: tuple[str, str] = Depends(caller)) -> tuple[str, str]:
+    """The caller, who must be an operator (403 otherwise)."""
+    if who[1] != "operator":
+        raise ApiError(403, "forbidden", "this needs an operator token")
+    return who
+
+
+@router.post("/v1/jobs", status_code=201, summary="Submit an image")
+async def create_job(image: UploadFile = File(...), spec: str | None = Form(default=None),
+                     idempotency_key: str | None = Header(default=None),
+                     c: Context = Depends(ctx), who: tuple[str, str] = Depends(caller)) -> Any:
+    job_spec, priority = c.spec_from(spec)
+    data = await image.read(c.settings.limits.max_bytes + 1)
+    try:
+        suffix = check_image(data, c.settings.limits)
+    except InputError as err:
+        status = 413 if "larger than" in str(err) else 400
+        raise ApiError(status, "invalid_image", str(err)) from err
+    if idempotency_key is not None and len(idempotency_key) > 200:
+        raise ApiError(400, "invalid", "Idempotency-Key is longer than 200 characters")
+    rec, created = await asyncio.to_thread(c.store.create, who[0], job_spec, priority, data,
+                                           suffix, idempotency_key)
+    return JSONResponse(_view(rec, c.store), status_code=201 if created else 200)
+
+
+@router.get("/v1/jobs", summary="List your jobs")
+def list_jobs(state: str | None = None, limit: int = 50, cursor: float | None = None,
+              all: bool = False, c: Context = Depends(ctx),
+              who: tuple[str, str] = Depends(caller)) -> Any:
+    if not 1 <= limit <= 500:
+        raise ApiError(422, "invalid", "limit must be 1..500")
+    if state is not None and state not in STATES:
+        raise ApiError(422, "invalid", f"state must be one of {', '.join(STATES)}")
+    owner = None if (all and who[1] == "operator") else who[0]
+    recs, nxt = c.store.list(owner, state, limit, cursor)
+    return {"jobs": [_view(r, c.store) for r in recs], "next_cursor": nxt}
+
+
+@router.get("/v1/jobs/{job_id}", summary="One job")
+def get_job(job_id: str, c: Context = Depends(ctx),
+            who: tuple[str, str] = Depends(caller)) -> Any:
+    return _view(c.own(job_id, who), c.store)
+
+
+@router.post("/v1/jobs/{job_id}/cancel", summary="Cancel a job")
+def cancel_job(job_id: str, c: Context = Depends(ctx),
+               who: tuple[str, str] = Depends(caller)) -> Any:
+    rec = c.own(job_id, who)
+    if rec.state not in TERMINAL:
+        rec = c.store.request_cancel(job_id)
+    return _view(rec, c.store)
+
+
+@router.get("/v1/jobs/{job_id}/events", summary="Progress as server-sent events")
+def job_events(job_id: str, after: str | None = None,
+               last_event_id: str | None = Header(default=None), c: Context = Depends(ctx),
+               who: tuple[str, str] = Depends(caller)) -> Any:
+    c.own(job_id, who)
+    start = last_event_id or after or "0"
+    if not re.fullmatch(r"\d+(-\d+)?", start):
+        raise ApiError(422, "invalid", "after / Last-Event-ID must be an event id")
+    return StreamingResponse(c.events(job_id, start), media_type="text/event-stream",
+                             headers={"Cache-Control": "no-cache"})
+
+
+@router.get("/v1/jobs/{job_id}/artifacts/{name:path}", summary="Download an output file")
+def artifact(job_id: str, name: str, c: Context = Depends(ctx),
+             who: tuple[str, str] = Depends(caller)) -> Any:
+    c.own(job_id, who)
+    if name not in DOWNLOADS and not CANDIDATE_FILE.fullmatch(name):
+        raise ApiError(404, "not_found", f"no artifact {name!r}")
+    folder = c.store.folder(job_id).resolve()
+    path = (folder / name).resolve()
+    if folder not in path.parents or not path.is_file():
+        raise ApiError(404, "not_found", f"no artifact {name!r} (yet)")
+    return FileResponse(path, filename=path.name)
+
+
+@router.get("/v1/me", summary="Who the token belongs to")
+def me(who: tuple[str, str] = Depends(caller)) -> Any:
+    return {"owner": who[0], "role": who[1]}
+
+
+@router.get("/v1/cluster", summary="Workers, load and queue (operators)")
+def cluster(c: Context = Depends(ctx), who: tuple[str, str] = Depends(operator)) -> Any:
+    return c.cluster_state()
+
+
+@router.post("/v1/cluster/pool", status_code=202, summary="Resize the render pool")
+async def resize(request: Request, c: Context = Depends(ctx),
+                 who: tuple[str, str] = Depends(operator)) -> Any:
+    try:
+        workers = msgspec.json.decode(await request.body(), type=dict[str, int])["workers"]
+    except (msgspec.DecodeError, msgspec.ValidationError, KeyError) as err:
+        raise ApiError(422, "invalid", 'expected {"workers": N}') from err
+    if not 1 <= workers <= 1024:
+        raise ApiError(422, "invalid", "workers must be 1..1024")
+    c.store.set_pool_target(workers)
+    return {"desired_workers": workers}
+
+
+@router.get("/healthz", include_in_schema=False)
+def healthz() -> Any:
+    return {"ok": True}
+
+
+@router.get("/readyz", include_in_schema=False)
+def readyz(c: Context = Depends(ctx)) -> Any:
+    try:
+        c.store.r.ping()
+    except Exception as err:
+        raise ApiError(503, "not_ready", f"redis: {err}") from err
+    runners = c.cluster_state()["runners"]
+    if not runners:
+        raise ApiError(503, "not_ready", "no live runner")
+    return {"ok": True, "runners": len(runners)}
+
+
+@router.get("/metrics", summary="Prometheus metrics (operators)")
+def metrics(c: Context = Depends(ctx), who: tuple[str, str] = Depends(operator)) -> Any:
+    return Response(_prometheus(c.cluster_state(), c.store.counters()),
+                    media_type="text/plain; version=0.0.4")
+
+
+@router.get("/", include_in_schema=False)
+def index() -> Any:
+    return FileResponse(STATIC / "index.html")
+
+
+def _json_error(status: int, code: str, message: str) -> Any:
+    return JSONResponse({"error": {"code": code, "message": message}}, status_code=status)
+
+
+def create_app(store: JobStore, settings: ApiSettings | None = None) -> Any:
+    """The FastAPI application over ``store``."""
+    app = FastAPI(title="matfarm", version="1", openapi_url="/openapi.json",
+                  description="Photo to editable Blender material, on a render farm.")
+    app.state.ctx = Context(store, settings or ApiSettings())
+    app.add_exception_handler(ApiError, lambda r, e: _json_error(e.status, e.code, e.message))
+    app.add_exception_handler(MatfarmError, lambda r, e: _json_error(400, "invalid", str(e)))
+    app.add_exception_handler(RequestValidationError, _validation_error)
+    app.include_router(router)
+    app.mount("/ui", StaticFiles(directory=str(STATIC)), name="ui")
+    return app
+
+
+def _validation_error(request: Request, err: RequestValidationError) -> Any:
+    first = err.errors()[0] if err.errors() else {}
+    where = ".".join(str(x) for x in first.get("loc", ()))
+    return _json_error(422, "invalid", f"{where}: {first.get('msg', 'invalid request')}")
+
+
+def _prometheus(state: dict[str, Any], counters: dict[str, float]) -> str:
+    lines = ["# HELP matfarm_queue_depth Jobs waiting for a runner.",
+             "# TYPE matfarm_queue_depth gauge"]
+    lines += [f'matfarm_queue_depth{{priority="{p}"}} {n}'
+              for p, n in state["queue_depth"].items()]
+    lines += ["# HELP matfarm_jobs Jobs by state.", "# TYPE matfarm_jobs gauge"]
+    lines += [f'matfarm_jobs{{state="{s}"}} {n}' for s, n in state["jobs_by_state"].items()]
+    lines += ["# HELP matfarm_workers Render workers.", "# TYPE matfarm_workers gauge",
+              f"matfarm_workers {state['workers']}",
+              "# HELP matfarm_worker_utilisation Busy share of the render workers.",
+              "# TYPE matfarm_worker_utilisation gauge",
+              f"matfarm_worker_utilisation {state['utilisation']:.4f}",
+              "# HELP matfarm_render_seconds Render latency.",
+              "# TYPE matfarm_render_seconds histogram"]
+    for bound in (*RENDER_BUCKETS, "+Inf"):
+        lines.append(f'matfarm_render_seconds_bucket{{le="{bound}"}} '
+                     f'{int(counters.get(f"render_bucket:{bound}", 0))}')
+    lines += [f"matfarm_render_seconds_sum {counters.get('render_seconds_sum', 0.0)}",
+              f"matfarm_render_seconds_count {int(counters.get('render_bucket:+Inf', 0))}",
+              "# HELP matfarm_candidates_total Candidates the samplers produced.",
+              "# TYPE matfarm_candidates_total counter",
+              f"matfarm_candidates_total {counters.get('candidates', 0.0)}",
+              "# HELP matfarm_renders_total Renders finished.",
+              "# TYPE matfarm_renders_total counter",
+              f"matfarm_renders_total {counters.get('renders', 0.0)}",
+              "# HELP matfarm_renders_reused_total Renders a resumed job took from disk.",
+              "# TYPE matfarm_renders_reused_total counter",
+              f"matfarm_renders_reused_total {counters.get('renders_reused', 0.0)}"]
+    return "\n".join(lines) + "\n"

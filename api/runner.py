@@ -1,0 +1,255 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The runner: takes jobs from the Redis queue and runs them on one shared farm.
+
+Jobs are claimed by priority (abandoned ones first), at most ``max_jobs`` at once, all sharing
+one render pool (``actors.shared``). Each job's renders are kept in its artifact folder
+(``jobs.resume``), so a job that a dead runner left behind is reclaimed by the next runner and
+resumed without redoing a finished render. A live runner keeps its queue entries fresh, beats
+a heartbeat with its pool's size and load, applies the pool size operators ask for, and stops
+a job whose cancellation was requested (its queued and running renders are withdrawn at once).
+A job ends ``done``, ``failed`` (with the reason) or ``cancelled``; only then is it
+acknowledged, so a runner that is killed leaves its jobs to be resumed, never lost.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import os
+import shutil
+import socket
+import time
+import traceback
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import msgspec
+
+from matfarm.errors import MatfarmError
+from matfarm.jobs.models import JobSpec
+from matfarm.jobs.resume import KeptRenders
+from matfarm.jobs.run import run_job
+from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
+
+log = logging.getLogger(__name__)
+TICK_S = 0.5
+TOUCH_S = 5.0
+SWEEP_S = 600.0
+
+
+@dataclass
+class Active:
+    """A job this runner is working on."""
+
+    priority: str
+    entry: str
+    task: asyncio.Task
+    progress: dict[str, Any] = field(default_factory=dict)
+    written: float = 0.0
+
+
+class Runner:
+    """See the module docstring. ``make_farm(view) -> Farm`` builds a job's farm around its
+    view of the shared pool."""
+
+    def __init__(self, store: JobStore, shared: Any, make_farm: Any, max_jobs: int = 2,
+                 runner_id: str | None = None) -> None:
+        self.store, self.shared, self.make_farm = store, shared, make_farm
+        self.max_jobs = max_jobs
+        self.id = runner_id or f"{socket.gethostname()}-{os.getpid()}-{uuid.uuid4().hex[:6]}"
+        self.active: dict[str, Active] = {}
+        self.stopping = False
+        self.finished = 0
+
+    async def run(self, stop: asyncio.Event, until_idle: bool = False) -> None:
+        """Work until ``stop`` is set (``until_idle``: also stop when no job is left)."""
+        touched = swept = 0.0
+        while not stop.is_set():
+            now = time.monotonic()
+            self._apply_pool_target()
+            self._heartbeat()
+            for job_id, act in list(self.active.items()):
+                if act.task.done():
+                    del self.active[job_id]
+                elif self.store.cancel_requested(job_id):
+                    act.task.cancel()
+            if now - touched > min(TOUCH_S, self.store.reclaim_ms / 3000):
+                for act in self.active.values():
+                    self.store.touch(self.id, act.priority, act.entry)
+                touched = now
+            if now - swept > SWEEP_S:
+                await asyncio.to_thread(self.sweep)
+                swept = now
+            free = self.max_jobs - len(self.active)
+            if free > 0:
+                for priority, entry, job_id in self.store.claim(self.id, free):
+                    self._start(priority, entry, job_id)
+            if until_idle and not self.active and not sum(self.store.queue_depth().values()):
+                break
+            await asyncio.sleep(TICK_S)
+        await self.shutdown()
+
+    async def shutdown(self) -> None:
+        """Stop the jobs without ending them (another runner resumes them)."""
+        self.stopping = True
+        for act in self.active.values():
+            act.task.cancel()
+        await asyncio.gather(*(a.task for a in self.active.values()), return_exceptions=True)
+        self.active.clear()
+
+    def _start(self, priority: str, entry: str, job_id: str) -> None:
+        if job_id in self.active:  # our own entry, reclaimed: keep working on it
+            return
+        rec = self.store.get(job_id)
+        if rec is None or rec.state in TERMINAL:
+            self.store.ack(priority, entry)
+            return
+        task = asyncio.get_running_loop().create_task(self._job(priority, entry, rec))
+        self.active[job_id] = Active(priority, entry, task)
+
+    async def _job(self, priority: str, entry: str, rec: JobRecord) -> None:
+        job_id = rec.id
+        store = self.store
+        folder = store.folder(job_id)
+        if store.cancel_requested(job_id):
+            store.update(job_id, lambda r: _end(r, "cancelled"))
+            store.ack(priority, entry)
+            return
+        resumed = rec.attempts > 0
+
+        def started(r: JobRecord) -> None:
+            r.state, r.runner, r.attempts = "running", self.id, r.attempts + 1
+            r.started = r.started or time.time()
+
+        store.update(job_id, started)
+        view = self.shared.view(job_id)
+        view.on_result = self._observe
+        kept = KeptRenders(view, folder / "renders")
+        if resumed:
+            store.event(job_id, "resume", {"runner": self.id, "renders_kept": kept.kept()})
+        try:
+            spec = msgspec.convert(rec.spec, JobSpec)
+            result = await run_job(folder / rec.image, spec, self.make_farm(kept), folder,
+                                   lambda stage, info: self._progress(job_id, kept, stage,
+                                                                      info))
+        except asyncio.CancelledError:
+            view.close()
+            if self.stopping:
+                return  # left pending: the next runner resumes it
+            store.update(job_id, lambda r: _end(r, "cancelled"))
+        except MatfarmError as err:
+            view.close()
+            why = str(err)
+            store.update(job_id, lambda r: _end(r, "failed", why))
+        except Exception as err:  # a bug must fail the job, not the runner
+            view.close()
+            log.error("job %s: %s", job_id, traceback.format_exc())
+            why = f"internal error: {type(err).__name__}: {err}"
+            store.update(job_id, lambda r: _end(r, "failed", why))
+        else:
+            view.close()
+            summary = _summary(result)
+            self.finished += 1
+
+            def done(r: JobRecord) -> None:
+                _end(r, "done" if result.best is not None else "failed",
+                     None if result.best is not None else "no candidate was valid")
+                r.summary = summary
+                r.progress = {**r.progress, **self.active[job_id].progress} \
+                    if job_id in self.active else r.progress
+            store.update(job_id, done)
+            store.count("renders_reused", kept.reused)
+        store.ack(priority, entry)
+
+    def _progress(self, job_id: str, kept: KeptRenders, stage: str, info: dict) -> None:
+        store = self.store
+        store.event(job_id, stage, info)
+        act = self.active.get(job_id)
+        if act is None:
+            return
+        brief = {k: v for k, v in info.items() if not isinstance(v, (list, dict))}
+        if stage == "mcmc":
+            brief = {"mcmc_done": info["done"], "mcmc_total": info["total"],
+                     "best_loss": info["best_loss"], "start_loss": info["start_loss"]}
+        if stage == "sampling":
+            store.count("candidates")
+        act.progress.update(brief, stage=stage)
+        now = time.monotonic()
+        if now - act.written > 0.5 or stage != act.progress.get("_last"):
+            act.written = now
+            act.progress["_last"] = stage
+            snapshot = {k: v for k, v in act.progress.items() if not k.startswith("_")}
+
+            def change(r: JobRecord) -> bool:
+                if r.state in TERMINAL:
+                    return False
+                r.progress = snapshot
+                return True
+            store.update(job_id, change)
+            store.save_checkpoint(job_id, {"stage": stage, "renders_kept": kept.kept(),
+                                           **snapshot})
+
+    def _observe(self, result: Any) -> None:
+        if result.render_s:
+            self.store.observe_render(result.render_s)
+        self.store.count("renders")
+
+    def _apply_pool_target(self) -> None:
+        target = self.store.pool_target()
+        pool = self.shared.pool
+        if target and target != pool.size:
+            log.info("resizing the render pool %d -> %d", pool.size, target)
+            pool.resize(target)
+
+    def _heartbeat(self) -> None:
+        pool = self.shared.pool
+        stats = getattr(pool, "stats", None)
+        self.store.heartbeat(self.id, {
+            "workers": pool.size, "busy": min(pool.size, pool.pending()),
+            "jobs": sorted(self.active), "max_jobs": self.max_jobs,
+            "finished": self.finished, "time": time.time(),
+            "completed": getattr(stats, "completed", 0)})
+
+    def sweep(self) -> int:
+        """Remove artifact folders of jobs whose records have expired; how many."""
+        removed = 0
+        for folder in self.store.artifacts.iterdir():
+            if folder.is_dir() and len(folder.name) == 32 and \
+                    self.store.get(folder.name) is None and \
+                    time.time() - folder.stat().st_mtime > 3600:
+                shutil.rmtree(folder, ignore_errors=True)
+                removed += 1
+        return removed
+
+
+def _end(rec: JobRecord, state: str, error: str | None = None) -> bool:
+    if rec.state in TERMINAL:
+        return False  # already ended (never run twice to completion)
+    rec.state, rec.error, rec.finished = state, error, time.time()
+    return True
+
+
+def _summary(result: Any) -> dict[str, Any]:
+    best = result.best
+    out = {"metric": result.metric, "n": result.n, "k": result.k,
+           "correctness": result.correctness, "selected": result.selected}
+    if best is not None:
+        out.update(selected_loss=best.selected_loss, best_loss=best.loss,
+                   improvement=best.improvement, origin=best.origin)
+    return out
+
+
+def artifact_names(folder: Path) -> list[str]:
+    """The downloadable files of a job folder (top level and candidates)."""
+    names = [p.name for p in sorted(folder.glob("*")) if p.is_file() and
+             p.name in DOWNLOADS]
+    cands = folder / "candidates"
+    if cands.is_dir():
+        names += [f"candidates/{p.name}" for p in sorted(cands.iterdir())]
+    return names
+
+
+DOWNLOADS = ("input.jpg", "best.py", "best_vlmaterial.py", "best.jpg", "best.blend",
+             "result.json")

@@ -1,0 +1,344 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The Redis job store and queue: job records, priority queues on streams, progress events,
+checkpoints, API tokens, runner heartbeats and counters.
+
+Keys come from :mod:`matfarm.jobs.keys`. The queue is one stream per priority read by the
+consumer group ``runners`` (at-least-once): a runner acknowledges a job when it has ended; one
+that dies leaves its entry pending, and another runner reclaims entries idle for longer than
+``reclaim_ms`` (live runners keep theirs fresh with :meth:`JobStore.touch`). Job records change
+only through optimistic transactions, so the API (cancel) and a runner (progress) never
+overwrite each other. Artifacts are files under the store's artifact root, never in Redis.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import secrets
+import time
+import uuid
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import msgspec
+
+from matfarm.errors import InputError
+from matfarm.jobs import keys
+from matfarm.jobs.models import JobSpec
+
+STATES = ("queued", "running", "done", "failed", "cancelled")
+TERMINAL = ("done", "failed", "cancelled")
+ROLES = ("user", "operator")
+RENDER_BUCKETS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0)
+"""Render-latency histogram bucket bounds (seconds)."""
+EVENTS_MAX = 20000
+
+
+class JobRecord(msgspec.Struct, kw_only=True):
+    """A job as the store keeps it (and the API shows it)."""
+
+    id: str
+    owner: str
+    state: str = "queued"
+    priority: str = "normal"
+    spec: dict[str, Any] = {}
+    image: str = ""
+    """The uploaded file's name inside the job's artifact folder."""
+    created: float = 0.0
+    started: float | None = None
+    finished: float | None = None
+    error: str | None = None
+    progress: dict[str, Any] = {}
+    summary: dict[str, Any] | None = None
+    runner: str | None = None
+    attempts: int = 0
+    """How many times a runner has started the job (a resume counts)."""
+
+
+def connect_redis(url: str) -> Any:
+    """A client that retries through a Redis restart (about 30 s of backoff)."""
+    import redis
+    from redis.backoff import ExponentialBackoff
+    from redis.retry import Retry
+
+    return redis.Redis.from_url(
+        url, decode_responses=False, socket_timeout=10, socket_connect_timeout=5,
+        retry=Retry(ExponentialBackoff(cap=2.0, base=0.05), 40),
+        retry_on_error=[redis.ConnectionError, redis.TimeoutError, ConnectionError])
+
+
+class JobStore:
+    """See the module docstring."""
+
+    def __init__(self, client: Any, artifacts: Path, retention_s: float = 30 * 86400,
+                 reclaim_ms: int = 30000) -> None:
+        self.r = client
+        self.artifacts = artifacts
+        self.retention_s = retention_s
+        self.reclaim_ms = reclaim_ms
+        artifacts.mkdir(parents=True, exist_ok=True)
+        for p in keys.PRIORITIES:
+            try:
+                self.r.xgroup_create(keys.queue(p), keys.GROUP, id="0", mkstream=True)
+            except Exception as err:  # BUSYGROUP: it exists
+                if "BUSYGROUP" not in str(err):
+                    raise
+
+    # -- jobs -------------------------------------------------------------------------------
+
+    def folder(self, job_id: str) -> Path:
+        """The job's artifact folder (``job_id`` is always a server-made hex id)."""
+        if len(job_id) != 32 or any(c not in "0123456789abcdef" for c in job_id):
+            raise InputError("not a job id")
+        return self.artifacts / job_id
+
+    def create(self, owner: str, spec: JobSpec, priority: str, image: bytes, suffix: str,
+               idempotency_key: str | None = None) -> tuple[JobRecord, bool]:
+        """Store and queue a job; (record, created). A repeated idempotency key returns the
+        job it created first (created False)."""
+        if priority not in keys.PRIORITIES:
+            raise InputError(f"priority must be one of {', '.join(keys.PRIORITIES)}")
+        job_id = uuid.uuid4().hex
+        if idempotency_key is not None:
+            digest = hashlib.sha256(idempotency_key.encode()).hexdigest()
+            key = keys.idempotency(owner, digest)
+            if not self.r.set(key, job_id, nx=True, ex=86400):
+                for _ in range(50):  # the first request may still be writing its record
+                    first = self.get(self.r.get(key).decode())
+                    if first is not None:
+                        return first, False
+                    time.sleep(0.1)
+                raise InputError("a job with this idempotency key is still being created")
+        folder = self.folder(job_id)
+        folder.mkdir(parents=True)
+        name = f"upload{suffix}"
+        (folder / name).write_bytes(image)
+        rec = JobRecord(id=job_id, owner=owner, priority=priority, image=name,
+                        spec=msgspec.to_builtins(spec), created=time.time())
+        pipe = self.r.pipeline()
+        pipe.hset(keys.job(job_id), "data", msgspec.json.encode(rec))
+        pipe.zadd(keys.jobs_of(owner), {job_id: rec.created})
+        pipe.zadd(keys.all_jobs(), {job_id: rec.created})
+        pipe.sadd(keys.in_state("queued"), job_id)
+        pipe.xadd(keys.queue(priority), {"job": job_id})
+        pipe.execute()
+        self.event(job_id, "state", {"state": "queued"})
+        return rec, True
+
+    def get(self, job_id: str) -> JobRecord | None:
+        """The record, or None."""
+        raw = self.r.hget(keys.job(job_id), "data")
+        return msgspec.json.decode(raw, type=JobRecord) if raw else None
+
+    def update(self, job_id: str, change: Callable[[JobRecord], bool | None]) -> JobRecord:
+        """Apply ``change`` to the record atomically (it returns False to skip writing)."""
+        import redis
+
+        key = keys.job(job_id)
+        while True:
+            with self.r.pipeline() as pipe:
+                try:
+                    pipe.watch(key)
+                    raw = pipe.hget(key, "data")
+                    if raw is None:
+                        raise InputError(f"no job {job_id}")
+                    rec = msgspec.json.decode(raw, type=JobRecord)
+                    before = rec.state
+                    if change(rec) is False:
+                        pipe.unwatch()
+                        return rec
+                    pipe.multi()
+                    pipe.hset(key, "data", msgspec.json.encode(rec))
+                    if rec.state != before:
+                        pipe.srem(keys.in_state(before), job_id)
+                        pipe.sadd(keys.in_state(rec.state), job_id)
+                        if rec.state in TERMINAL:
+                            pipe.expire(key, int(self.retention_s))
+                            pipe.expire(keys.events(job_id), int(self.retention_s))
+                            pipe.delete(keys.checkpoint(job_id))
+                    pipe.execute()
+                except redis.WatchError:
+                    continue
+            if rec.state != before:
+                self.event(job_id, "state", {"state": rec.state, "error": rec.error})
+            return rec
+
+    def list(self, owner: str | None, state: str | None = None, limit: int = 50,
+             cursor: float | None = None) -> tuple[list[JobRecord], float | None]:
+        """Jobs newest first (``owner`` None: everyone's), created before ``cursor``."""
+        if state is not None and state not in STATES:
+            raise InputError(f"state must be one of {', '.join(STATES)}")
+        key = keys.jobs_of(owner) if owner is not None else keys.all_jobs()
+        top = f"({cursor}" if cursor is not None else "+inf"
+        out: list[JobRecord] = []
+        while len(out) < limit:
+            ids = self.r.zrevrangebyscore(key, top, "-inf", start=0, num=limit * 2,
+                                          withscores=True)
+            if not ids:
+                return out, None
+            for raw, score in ids:
+                top = f"({score}"
+                rec = self.get(raw.decode())
+                if rec is not None and (state is None or rec.state == state):
+                    out.append(rec)
+                    if len(out) == limit:
+                        return out, score
+        return out, None
+
+    def request_cancel(self, job_id: str) -> JobRecord:
+        """Cancel a queued job now; flag a running one for its runner."""
+        self.r.hset(keys.job(job_id), "cancel", b"1")
+
+        def change(rec: JobRecord) -> bool:
+            if rec.state != "queued":
+                return False
+            rec.state, rec.finished = "cancelled", time.time()
+            return True
+
+        return self.update(job_id, change)
+
+    def cancel_requested(self, job_id: str) -> bool:
+        """Whether someone asked to cancel the job."""
+        return self.r.hget(keys.job(job_id), "cancel") == b"1"
+
+    def counts(self) -> dict[str, int]:
+        """Jobs per state."""
+        pipe = self.r.pipeline()
+        for s in STATES:
+            pipe.scard(keys.in_state(s))
+        return dict(zip(STATES, pipe.execute(), strict=True))
+
+    # -- events and checkpoints -------------------------------------------------------------
+
+    def event(self, job_id: str, stage: str, info: dict[str, Any]) -> bytes:
+        """Append a progress event; its stream id."""
+        return self.r.xadd(keys.events(job_id), {"stage": stage,
+                                                 "data": msgspec.json.encode(info)},
+                           maxlen=EVENTS_MAX, approximate=True)
+
+    def events(self, job_id: str, after: str = "0", block_ms: int | None = None,
+               count: int = 500) -> list[tuple[str, str, dict[str, Any]]]:
+        """Events after stream id ``after``: (id, stage, data)."""
+        found = self.r.xread({keys.events(job_id): after}, count=count, block=block_ms)
+        out = []
+        for _, entries in found or []:
+            for eid, fields in entries:
+                out.append((eid.decode(), fields[b"stage"].decode(),
+                            json.loads(fields[b"data"])))
+        return out
+
+    def save_checkpoint(self, job_id: str, info: dict[str, Any]) -> None:
+        """Record what the runner has finished (shown to operators, read on resume)."""
+        self.r.hset(keys.checkpoint(job_id), mapping={k: json.dumps(v) for k, v in
+                                                      info.items()})
+
+    def checkpoint(self, job_id: str) -> dict[str, Any]:
+        """The job's checkpoint ({} when none)."""
+        return {k.decode(): json.loads(v) for k, v in
+                self.r.hgetall(keys.checkpoint(job_id)).items()}
+
+    # -- the queue --------------------------------------------------------------------------
+
+    def claim(self, consumer: str, count: int = 1) -> list[tuple[str, str, str]]:
+        """Up to ``count`` jobs for ``consumer``: abandoned ones first, then new ones by
+        priority. Each is (priority, stream entry id, job id)."""
+        got: list[tuple[str, str, str]] = []
+        for p in keys.PRIORITIES:
+            if len(got) >= count:
+                break
+            _, entries, *_ = self.r.xautoclaim(keys.queue(p), keys.GROUP, consumer,
+                                               self.reclaim_ms, "0-0", count=count - len(got))
+            got += [(p, eid.decode(), f[b"job"].decode()) for eid, f in entries if f]
+        for p in keys.PRIORITIES:
+            if len(got) >= count:
+                break
+            found = self.r.xreadgroup(keys.GROUP, consumer, {keys.queue(p): ">"},
+                                      count=count - len(got))
+            for _, entries in found or []:
+                got += [(p, eid.decode(), f[b"job"].decode()) for eid, f in entries]
+        return got
+
+    def touch(self, consumer: str, priority: str, entry: str) -> None:
+        """Keep a claimed entry from looking abandoned."""
+        self.r.xclaim(keys.queue(priority), keys.GROUP, consumer, 0, [entry], justid=True)
+
+    def ack(self, priority: str, entry: str) -> None:
+        """The job has ended: remove it from the queue."""
+        self.r.xack(keys.queue(priority), keys.GROUP, entry)
+        self.r.xdel(keys.queue(priority), entry)
+
+    def queue_depth(self) -> dict[str, int]:
+        """Jobs waiting per priority (not yet taken by a runner)."""
+        depth = {}
+        for p in keys.PRIORITIES:
+            groups = self.r.xinfo_groups(keys.queue(p))
+            lag = next((g.get("lag") for g in groups if g["name"] == keys.GROUP.encode()), 0)
+            depth[p] = int(lag or 0)
+        return depth
+
+    # -- tokens -----------------------------------------------------------------------------
+
+    def create_token(self, name: str, role: str) -> str:
+        """A new API token for ``name`` (only its SHA-256 is stored)."""
+        if role not in ROLES:
+            raise InputError(f"role must be one of {', '.join(ROLES)}")
+        if not name or not all(c.isalnum() or c in "-_." for c in name) or len(name) > 64:
+            raise InputError("a token name is 1-64 letters, digits, '-', '_' or '.'")
+        token = "mf_" + secrets.token_urlsafe(32)
+        self.r.hset(keys.token(_digest(token)), mapping={"owner": name, "role": role,
+                                                         "created": str(time.time())})
+        return token
+
+    def lookup_token(self, token: str) -> tuple[str, str] | None:
+        """(owner, role) for a token, or None."""
+        if not token or len(token) > 200:
+            return None
+        found = self.r.hmget(keys.token(_digest(token)), ["owner", "role"])
+        return (found[0].decode(), found[1].decode()) if found[0] else None
+
+    # -- runners, pool size and counters ----------------------------------------------------
+
+    def heartbeat(self, runner_id: str, info: dict[str, Any], ttl_s: int = 15) -> None:
+        """A runner is alive (``info``: pool size, busy workers, jobs)."""
+        self.r.set(keys.runner(runner_id), json.dumps(info), ex=ttl_s)
+
+    def runners(self) -> list[dict[str, Any]]:
+        """Live runners' heartbeats."""
+        out = []
+        for key in self.r.scan_iter(keys.runners_pattern()):
+            raw = self.r.get(key)
+            if raw:
+                out.append({"id": key.decode().rsplit(":", 1)[1], **json.loads(raw)})
+        return out
+
+    def set_pool_target(self, workers: int) -> None:
+        """Ask the runners for this many render workers."""
+        self.r.set(keys.pool_target(), str(workers))
+
+    def pool_target(self) -> int | None:
+        """The render-pool size operators asked for, if any."""
+        raw = self.r.get(keys.pool_target())
+        return int(raw) if raw else None
+
+    def count(self, name: str, by: float = 1.0) -> None:
+        """Add to a counter."""
+        self.r.hincrbyfloat(keys.metrics(), name, by)
+
+    def observe_render(self, seconds: float) -> None:
+        """One render's latency into the histogram."""
+        pipe = self.r.pipeline()
+        for bound in RENDER_BUCKETS:
+            if seconds <= bound:
+                pipe.hincrby(keys.metrics(), f"render_bucket:{bound}", 1)
+        pipe.hincrby(keys.metrics(), "render_bucket:+Inf", 1)
+        pipe.hincrbyfloat(keys.metrics(), "render_seconds_sum", seconds)
+        pipe.execute()
+
+    def counters(self) -> dict[str, float]:
+        """Every counter."""
+        return {k.decode(): float(v) for k, v in self.r.hgetall(keys.metrics()).items()}
+
+
+def _digest(token: str) -> str:
+    return hashlib.sha256(token.encode()).hexdigest()

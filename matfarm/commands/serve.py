@@ -1,0 +1,108 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""``matfarm serve`` (the API, a runner and, if needed, a local Redis) and ``matfarm runner``.
+
+``matfarm serve [--host 127.0.0.1] [--port 8000] [--workers W] [--max-jobs J] [--no-runner]``
+starts ``redis-server`` on port 6390 under ``MATFARM_DATA_DIR/redis`` (AOF on) when no
+``MATFARM_REDIS_URL`` is set, a runner process (``matfarm runner``), and the HTTP API with the
+web UI at ``http://HOST:PORT/``. Stopping it (Ctrl-C, SIGTERM) stops the runner without
+ending its jobs: the next runner resumes them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import signal
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+from matfarm.errors import MatfarmError
+
+
+def add_parser(sub: Any, name: str) -> None:
+    """Register the subcommand."""
+    if name == "runner":
+        p = sub.add_parser(name, help="run queued jobs on the farm (part of serve)")
+    else:
+        p = sub.add_parser(name, help="the job service: API, web UI, runner, local Redis",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        p.add_argument("--host", default="127.0.0.1")
+        p.add_argument("--port", type=int, default=8000)
+        p.add_argument("--no-runner", action="store_true",
+                       help="API only (runners started elsewhere)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="render workers (default: one per 4 cores)")
+    p.add_argument("--max-jobs", type=int, default=2, help="jobs run at once per runner")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Serve until stopped."""
+    from matfarm.api.service import Paths, open_store, start_local_redis
+    from matfarm.settings import load_settings
+
+    env = load_settings()
+    redis_proc = None
+    try:
+        if env.redis_url is None:
+            redis_proc = start_local_redis(Paths(Path(env.data_dir).expanduser()).redis)
+        store = open_store(env)
+        if args.command == "runner":
+            return _runner(env, store, args)
+        return _serve(env, store, args)
+    except MatfarmError as err:
+        sys.stderr.write(f"matfarm {args.command}: {err}\n")
+        return 2
+    finally:
+        if redis_proc is not None:
+            redis_proc.terminate()
+            redis_proc.wait(timeout=30)
+
+
+def _runner(env: Any, store: Any, args: argparse.Namespace) -> int:
+    from matfarm.api.service import build_runner
+    from matfarm.cluster.connect import disconnect
+
+    runner = build_runner(env, store, args.workers, args.max_jobs)
+    stop = asyncio.Event()
+
+    async def main() -> None:
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            loop.add_signal_handler(sig, stop.set)
+        await runner.run(stop)
+
+    try:
+        asyncio.run(main())
+    finally:
+        runner.shared.close()
+        disconnect()
+    return 0
+
+
+def _serve(env: Any, store: Any, args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from matfarm.api.app import ApiSettings, create_app
+
+    runner = None
+    if not args.no_runner:
+        cmd = [sys.executable, "-m", "matfarm.cli", "runner", "--max-jobs", str(args.max_jobs)]
+        if args.workers:
+            cmd += ["--workers", str(args.workers)]
+        runner = subprocess.Popen(cmd)
+    app = create_app(store, ApiSettings(models_dir=env.models_dir))
+    sys.stderr.write(f"matfarm serve: http://{args.host}:{args.port}/ (API under /v1,"
+                     " docs at /docs)\n")
+    try:
+        uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+    finally:
+        if runner is not None:
+            runner.send_signal(signal.SIGTERM)
+            try:
+                runner.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                runner.kill()
+    return 0

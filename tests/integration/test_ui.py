@@ -1,0 +1,194 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The web UI in headless Chromium: a finished job's page and the cluster page."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import shutil
+import subprocess
+import urllib.parse
+import urllib.request
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+from matfarm.workers.studio import PRESETS
+from tests.service import service  # noqa: F401
+
+pytestmark = [pytest.mark.blender, pytest.mark.ray]
+
+REPO = Path(__file__).resolve().parents[2]
+IMAGE = REPO / "examples" / "images" / "brick_variant.jpg"
+SCREENSHOT = REPO / "docs" / "ui-job.png"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+SPEC = {"n": 6, "k": 2, "mcmc_iters": 6, "seed": 1,
+        "preset": "draft" if "draft" in PRESETS else min(PRESETS, key=lambda p:
+                                                         PRESETS[p].samples)}
+
+needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="no chromium binary on PATH")
+
+
+class Node:
+    """One element of the dumped DOM."""
+
+    def __init__(self, tag: str, attrs: dict[str, str], parent: Node | None) -> None:
+        self.tag, self.attrs, self.parent = tag, attrs, parent
+        self.children: list[Node] = []
+        self.text_parts: list[str] = []
+
+    @property
+    def classes(self) -> set[str]:
+        return set(self.attrs.get("class", "").split())
+
+    def text(self) -> str:
+        return "".join(self.text_parts + [c.text() for c in self.children])
+
+    def walk(self):
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+    def find(self, tag: str | None = None, cls: str | None = None,
+             id: str | None = None) -> list[Node]:
+        return [n for n in self.walk() if (tag is None or n.tag == tag)
+                and (cls is None or cls in n.classes)
+                and (id is None or n.attrs.get("id") == id)]
+
+
+VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
+        "track", "wbr"}
+
+
+class Tree(HTMLParser):
+    """A small DOM from Chromium's --dump-dom output (well formed: Chromium wrote it)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.root = self.top = Node("#root", {}, None)
+
+    def handle_starttag(self, tag, attrs):
+        node = Node(tag, {k: v or "" for k, v in attrs}, self.top)
+        self.top.children.append(node)
+        if tag not in VOID:
+            self.top = node
+
+    def handle_startendtag(self, tag, attrs):
+        self.top.children.append(Node(tag, {k: v or "" for k, v in attrs}, self.top))
+
+    def handle_endtag(self, tag):
+        node = self.top
+        while node.parent is not None and node.tag != tag:
+            node = node.parent
+        if node.parent is not None:
+            self.top = node.parent
+
+    def handle_data(self, data):
+        self.top.text_parts.append(data)
+
+
+def chromium(url: str, *extra: str) -> str:
+    """Run headless Chromium on ``url``; its stdout."""
+    cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+           "--virtual-time-budget=15000", *extra, url]
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=120, check=False)
+    assert out.returncode == 0, f"chromium failed ({out.returncode}): {out.stderr[-2000:]}"
+    return out.stdout
+
+
+def dom(url: str) -> Node:
+    tree = Tree()
+    tree.feed(chromium(url, "--dump-dom"))
+    return tree.root
+
+
+def page_url(service, token: str, route: str) -> str:  # noqa: F811
+    """The fragment format of app.js: ``#/<route>?token=<token>``."""
+    return f"{service.url}/#/{route}?token={urllib.parse.quote(token, safe='')}"
+
+
+def artifact(service, token: str, job_id: str, name: str) -> bytes:  # noqa: F811
+    req = urllib.request.Request(f"{service.url}/v1/jobs/{job_id}/artifacts/{name}",
+                                 headers={"Authorization": f"Bearer {token}"})
+    with urllib.request.urlopen(req, timeout=30) as res:
+        return res.read()
+
+
+@pytest.fixture(scope="module")
+def finished(service):  # noqa: F811
+    """A finished small job: (token, job id, job JSON, result.json)."""
+    token = service.token(role="user", name="alice")
+    job_id = service.submit(token, IMAGE, SPEC)
+    job = service.wait(token, job_id, timeout=300)
+    assert job["state"] == "done", job
+    result = json.loads(artifact(service, token, job_id, "result.json"))
+    return token, job_id, job, result
+
+
+@needs_chromium
+def test_job_page_renders_a_finished_job(service, finished):  # noqa: F811
+    token, job_id, job, result = finished
+    root = dom(page_url(service, token, f"job/{job_id}"))
+
+    state = root.find(id="job-state")
+    assert state and state[0].text().strip() == "done"
+
+    cards = root.find(cls="candidate")
+    assert len(cards) == result["n"] == len(result["candidates"])
+    by_index = {int(c.attrs["data-index"]): c for c in cards}
+    for rec in result["candidates"]:
+        card = by_index[rec["index"]]
+        assert ("valid" if rec["valid"] else "invalid") in card.classes, rec
+        if rec["valid"]:
+            loss = card.find(cls="loss")
+            assert loss and math.isclose(float(loss[0].attrs["data-value"]), rec["loss"],
+                                         rel_tol=1e-9), rec
+        else:
+            reason = card.find(cls="reason")
+            assert reason and reason[0].text().strip() == rec["reason"].strip(), rec
+
+    plot = root.find(id="mcmc-plot")
+    assert plot and plot[0].find("svg"), "no MCMC plot"
+    assert plot[0].find("polyline") or plot[0].find("path")
+
+    summary = root.find(id="summary")
+    assert summary, "no summary table"
+    cell = summary[0].find(id="summary-best-loss")[0]
+    best = result["best"]["loss"]
+    assert math.isclose(float(cell.attrs["data-value"]), best, rel_tol=1e-9)
+    shown = float(re.search(r"[-+0-9.eE]+", cell.text()).group())
+    assert math.isclose(shown, best, rel_tol=1e-3), (cell.text(), best)
+    assert job["summary"]["best_loss"] == pytest.approx(best)
+
+    links = {a.attrs.get("data-name") for a in root.find(id="downloads")[0].find("a")}
+    assert {"best.py", "best_vlmaterial.py", "best.jpg", "result.json"} <= links
+
+    SCREENSHOT.unlink(missing_ok=True)
+    chromium(page_url(service, token, f"job/{job_id}"), f"--screenshot={SCREENSHOT}",
+             "--window-size=1280,1600")
+    data = SCREENSHOT.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    assert len(data) > 10_000
+
+
+@needs_chromium
+def test_cluster_page_shows_workers(service):  # noqa: F811
+    token = service.token(role="operator", name="ops")
+    root = dom(page_url(service, token, "cluster"))
+    workers = root.find(id="cluster-workers")
+    assert workers, "no #cluster-workers"
+    assert re.fullmatch(r"\d+", workers[0].text().strip()), workers[0].text()
+    assert root.find(id="cluster-queue") and root.find(id="cluster-jobs")
+    me = root.find(id="me")[0].text()
+    assert "ops" in me and "operator" in me
+
+
+@needs_chromium
+def test_cluster_page_refuses_a_user(service):  # noqa: F811
+    token = service.token(role="user", name="bob")
+    root = dom(page_url(service, token, "cluster"))
+    assert not root.find(id="cluster-workers")
+    errors = root.find(cls="error")
+    assert errors and "forbidden" in errors[0].text(), [e.text() for e in errors]
