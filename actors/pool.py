@@ -321,12 +321,18 @@ class RayRenderPool(_Base):
 
     def _collect(self, task: _Task, ref: Any) -> RenderResult | None:
         import ray
-        from ray.exceptions import RayActorError, WorkerCrashedError
+        from ray.exceptions import RayActorError, RayTaskError, WorkerCrashedError
 
         from matfarm.workers.protocol import decode
 
         try:
             result = decode(ray.get(ref), RenderResult)
+        except RayTaskError as err:  # the actor raised: a crash of this request, retried once
+            log.warning("render actor failed serving %s: %s", task.tag, err)
+            self._release(task.worker)
+            return self._finish(task, RenderResult(
+                request_id=task.req.request_id, valid=False, error_kind="crash",
+                reason=f"the render actor failed: {str(err).splitlines()[-1]}"))
         except (RayActorError, WorkerCrashedError) as err:
             log.warning("render actor died serving %s: %s", task.tag, err)
             self._replace(task.worker)

@@ -11,11 +11,14 @@ whatever that job still has queued or running, which is how a cancelled job free
 from __future__ import annotations
 
 import asyncio
+import logging
 from collections.abc import Hashable, Iterable
 from typing import Any
 
 from matfarm.actors.pool import PoolEmpty, RenderPool
 from matfarm.workers.protocol import RenderRequest, RenderResult
+
+log = logging.getLogger(__name__)
 
 
 class PoolView:
@@ -92,6 +95,15 @@ class SharedPool:
             try:
                 (job, tag), res = await self.pool.next()
             except PoolEmpty:
+                return
+            except Exception as err:  # the pool broke: fail what waits rather than hang
+                log.error("the shared render pool failed: %s", err)
+                for view in self.views.values():
+                    for t in list(view.outstanding):
+                        view.results.put_nowait((t, RenderResult(
+                            request_id="", valid=False, error_kind="crash",
+                            reason=f"the render pool failed: {err}")))
+                    view.outstanding.clear()
                 return
             view = self.views.get(job)
             if view is not None and tag in view.outstanding:

@@ -11,6 +11,7 @@ import pytest
 from matfarm.workers.protocol import RenderRequest
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
+from tests.service import service  # noqa: F401 - the job-service fixture
 
 TESTS = Path(__file__).parent
 CORPUS_33 = TESTS / "corpus" / "compat33"

@@ -147,7 +147,10 @@ class Supervisor:
     def render(self, req: RenderRequest) -> RenderResult:
         """Serve ``req`` in the child; timeouts and crashes come back as results."""
         self._aborted = False
-        self.start()
+        try:
+            self.start()
+        except WorkerError as err:  # aborted while starting, or Blender would not start
+            return self._lost(req, "crash", str(err))
         started = time.monotonic()
         try:
             protocol.write_frame(self._tx, req)

@@ -15,6 +15,8 @@ const TOKEN_KEY = "matfarm.token";
 const TERMINAL = new Set(["done", "failed", "cancelled"]);
 const DOWNLOADS = ["best.py", "best_vlmaterial.py", "best.blend", "best.jpg", "result.json"];
 const CLUSTER_REFRESH_MS = 4000;
+const SPEC_SHOWN = ["n", "k", "mcmc_iters", "mcmc_chains", "mcmc_batch", "sampler", "model",
+  "preset", "metric", "seed"];
 
 // ---------------------------------------------------------------------------------------------
 // Small helpers
@@ -36,6 +38,7 @@ function el(tag, attrs = {}, ...children) {
 }
 
 const $ = (sel, root = document) => root.querySelector(sel);
+const muted = (text) => el("p", { class: "muted" }, text);
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
 /** A number for people: 4 significant digits, "–" for none. */
@@ -43,9 +46,12 @@ function fmt(x, digits = 4) {
   if (x === null || x === undefined || Number.isNaN(Number(x))) return "–";
   const v = Number(x);
   if (Number.isInteger(v)) return String(v);
-  return Math.abs(v) >= 1e-3 || v === 0 ? String(Number(v.toPrecision(digits))) : v.toExponential(2);
+  if (Math.abs(v) < 1e-3) return v.toExponential(2);
+  return String(Number(v.toPrecision(digits)));
 }
 
+const pick = (obj, keys) => Object.fromEntries(keys.filter((k) => obj[k] !== null
+  && obj[k] !== undefined).map((k) => [k, obj[k]]));
 const pct = (x) => (x === null || x === undefined ? "–" : `${(100 * x).toFixed(1)} %`);
 const when = (t) => (t ? new Date(t * 1000).toLocaleString() : "–");
 const candName = (i) => `candidates/cand_${String(i).padStart(3, "0")}.jpg`;
@@ -82,8 +88,8 @@ async function apiError(res) {
   let message = res.statusText || "request failed";
   try {
     const body = await res.json();
-    if (body && body.error) ({ code = code, message = message } = body.error);
-    else if (body && body.detail) message = JSON.stringify(body.detail);
+    code = body?.error?.code || code;
+    message = body?.error?.message || message;
   } catch (_) { /* not JSON */ }
   return new ApiError(res.status, code, message);
 }
@@ -110,7 +116,7 @@ function newPage() {
   if (page) {
     page.abort.abort();
     page.timers.forEach(clearInterval);
-    page.urls.forEach(URL.revokeObjectURL);
+    page.urls.forEach((url) => URL.revokeObjectURL(url));
   }
   page = { abort: new AbortController(), timers: [], urls: [] };
   return page;
@@ -192,7 +198,9 @@ function route() {
     return;
   }
   ROUTES[name](view, parts.slice(1), params).catch((err) => {
-    if (err.name !== "AbortError") view.append(errorBox(err));
+    if (err.name === "AbortError") return;
+    console.error(`#/${name}:`, err);
+    view.append(errorBox(err));
   });
 }
 
@@ -265,7 +273,7 @@ async function viewSubmit(view) {
   form.addEventListener("input", () => { key = randomKey(); });
   form.addEventListener("submit", async (ev) => {
     ev.preventDefault();
-    status.replaceChildren(el("p", { class: "muted" }, "Submitting…"));
+    status.replaceChildren(muted("Submitting…"));
     try {
       const job = await submitJob(form, key);
       location.hash = `#/job/${job.id}`;
@@ -290,8 +298,7 @@ async function submitJob(form, key) {
   const body = new FormData();
   body.append("image", form.elements.image.files[0]);
   body.append("spec", JSON.stringify(specFromForm(form)));
-  const res = await api("/v1/jobs", { method: "POST", body, headers: { "Idempotency-Key": key } });
-  return res.json();
+  return apiJson("/v1/jobs", { method: "POST", body, headers: { "Idempotency-Key": key } });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -375,33 +382,34 @@ class JobView {
     this.bars = { valid: bar("bar-valid", "valid"), tried: bar("bar-tried", "tried"),
       mcmc: bar("bar-mcmc", "MCMC") };
     this.list = el("div", { id: "candidates" });
-    this.plot = el("div", { id: "mcmc-plot" }, el("p", { class: "muted" }, "No MCMC steps yet."));
-    this.best = el("div", { id: "best" }, el("p", { class: "muted" }, "When the job is done."));
-    this.result = el("div", { id: "result" }, el("p", { class: "muted" }, "When the job is done."));
+    this.plot = el("div", { id: "mcmc-plot" }, muted("No MCMC steps yet."));
+    this.best = el("div", { id: "best" }, muted("When the job is done."));
+    this.result = el("div", { id: "result" }, muted("When the job is done."));
     this.notes = el("div", { id: "job-notes" });
+    this.stateNode = el("span", { id: "job-state", class: "state" });
     view.append(
-      el("div", { class: "title-row" }, el("h1", {}, "Job ", el("span", { class: "mono" }, this.id)),
-        el("span", { id: "job-state", class: "state" }), this.stage, this.cancel),
-      el("p", { class: "muted" }, `${this.job.owner || ""} · ${this.job.priority || ""} · created `
-        + `${when(this.job.created)} · N ${spec.n} · K ${spec.k} · MCMC ${spec.mcmc_iters} · `
-        + `${spec.sampler} · ${spec.preset} · seed ${spec.seed}`),
+      el("div", { class: "title-row" },
+        el("h1", {}, "Job ", el("span", { class: "mono" }, this.id)),
+        this.stateNode, this.stage, this.cancel),
+      muted(`${this.job.owner} · priority ${this.job.priority} · created `
+        + when(this.job.created)),
       this.notes,
       el("section", { class: "grid-3" },
         el("div", { class: "card" }, el("h2", {}, "Input"),
           artifactImg(this.id, "input.jpg", "input image")),
         el("div", { class: "card" }, el("h2", {}, "Best render"), this.best),
         el("div", { class: "card" }, el("h2", {}, "Progress"),
-          Object.values(this.bars).map((b) => b.node))),
+          Object.values(this.bars).map((b) => b.node), el("h2", {}, "Spec"),
+          kvTable("job-spec", pick(spec, SPEC_SHOWN)))),
       el("section", { class: "grid-2" },
         el("div", { class: "card" }, el("h2", {}, "Result"), this.result),
-        el("div", { class: "card" }, el("h2", {}, "MCMC loss"), this.plot)),
+        el("div", { class: "card" }, el("h2", {}, "MCMC loss"), this.plot, plotLegend())),
       el("section", { class: "card" }, el("h2", {}, "Candidates"), this.list));
   }
 
   setState(state) {
-    const node = $("#job-state");
-    node.textContent = state;
-    node.className = `state state-${state}`;
+    this.stateNode.textContent = state;
+    this.stateNode.className = `state state-${state}`;
     this.cancel.hidden = !(state === "queued" || state === "running");
     this.job.state = state;
   }
@@ -423,6 +431,9 @@ class JobView {
       return TERMINAL.has(data.state);
     }
     if (type === "library" || type === "sampler") this.stage.textContent = `${type}: ${data.state}`;
+    if (type === "resume") {
+      this.stage.textContent = `resumed by ${data.runner}, ${data.renders_kept ?? 0} renders kept`;
+    }
     if (type === "sampling") {
       this.stage.textContent = "sampling";
       this.bars.valid.set(data.k, data.k_target);
@@ -453,27 +464,35 @@ class JobView {
   /** Read the event stream to its end, resuming with Last-Event-ID when it drops early. */
   async follow() {
     const signal = page.abort.signal;
-    let lastId = null;
-    let ended = false; // a finished job's stream replays it from the start, then ends
-    for (let attempt = 0; !ended; attempt++) {
+    let lastId = null; // a finished job's stream replays it from the start, then ends
+    for (let attempt = 0; ; attempt++) {
       try {
         const headers = lastId ? { "Last-Event-ID": lastId } : {};
         const res = await api(`/v1/jobs/${this.id}/events`, { headers, signal });
         for await (const ev of sseEvents(res)) {
-          if (ev.id) lastId = ev.id;
+          lastId = ev.id || lastId;
           attempt = 0;
-          ended = this.handle(ev.event, JSON.parse(ev.data)) || ended;
+          if (this.take(ev)) return this.finish();
         }
-        if (!ended) ended = await this.endedAnyway();
       } catch (err) {
         if (signal.aborted || (err instanceof ApiError && err.status < 500)) throw err;
-        this.notes.replaceChildren(el("p", { class: "muted" }, `stream dropped: ${err.message};`
-          + " reconnecting…"));
+        console.warn("event stream dropped:", err);
+        this.notes.replaceChildren(muted(`stream dropped (${err.message}); reconnecting…`));
       }
-      if (!ended) await sleep(Math.min(500 * 2 ** attempt, 8000));
+      // Ended early or failed: a job that has ended meanwhile needs no more of its stream.
+      if (await this.endedAnyway().catch(() => false)) return this.finish();
+      await sleep(Math.min(500 * 2 ** attempt, 8000));
     }
-    this.notes.replaceChildren();
-    await this.finish();
+  }
+
+  /** One event; a malformed one is logged and skipped. True when the job ended. */
+  take(ev) {
+    try {
+      return this.handle(ev.event, JSON.parse(ev.data));
+    } catch (err) {
+      console.warn(`skipped ${ev.event} event ${ev.id}:`, err);
+      return false;
+    }
   }
 
   async endedAnyway() {
@@ -483,20 +502,25 @@ class JobView {
   }
 
   async finish() {
+    this.notes.replaceChildren();
     this.job = await apiJson(`/v1/jobs/${this.id}`, { signal: page.abort.signal });
     this.setState(this.job.state);
     this.progress(this.job.progress || {});
     this.stage.textContent = "";
     if (this.job.error) this.notes.replaceChildren(errorBox({ message: this.job.error }));
     const names = new Set(this.job.artifacts || []);
-    if (!names.has("result.json")) return;
+    if (!names.has("result.json")) {
+      this.best.replaceChildren(muted(`No result: the job is ${this.job.state}.`));
+      this.result.replaceChildren(muted(this.job.error || "No result."));
+      return;
+    }
     const result = await (await api(`/v1/jobs/${this.id}/artifacts/result.json`,
       { signal: page.abort.signal })).json();
     this.reconcile(result, names);
     this.result.replaceChildren(...resultSection(this.id, this.job, result, names));
     this.best.replaceChildren(names.has("best.jpg")
       ? artifactImg(this.id, "best.jpg", "best render")
-      : el("p", { class: "muted" }, "No valid material."));
+      : muted("No valid material."));
   }
 
   /** The counted candidates are result.json's; surplus ones rendered past n are set apart. */
@@ -534,7 +558,7 @@ class JobView {
 /** A labelled progress bar; set(done, total). */
 function bar(id, label) {
   const fill = el("div", { class: "fill" });
-  const text = el("span", { class: "bar-text" }, `${label} –`);
+  const text = el("span", { class: "bar-text" }, "–");
   const node = el("div", { id, class: "bar-row" }, el("span", { class: "bar-label" }, label),
     el("div", { class: "bar" }, fill), text);
   return { node, set(done, total) {
@@ -610,7 +634,7 @@ function lossPlot(proposals, startLoss) {
   const ps = [...proposals].sort((a, b) => a.index - b.index);
   const ys = ps.flatMap((p) => [p.current_loss, p.loss]).concat([startLoss])
     .filter((v) => typeof v === "number" && Number.isFinite(v));
-  if (!ps.length || !ys.length) return el("p", { class: "muted" }, "No MCMC steps yet.");
+  if (!ps.length || !ys.length) return muted("No MCMC steps yet.");
   let [lo, hi] = [Math.min(...ys), Math.max(...ys)];
   const pad = (hi - lo) * 0.08 || Math.abs(hi) * 0.05 || 1e-3;
   [lo, hi] = [lo - pad, hi + pad];
@@ -621,7 +645,8 @@ function lossPlot(proposals, startLoss) {
     "aria-label": "MCMC loss per proposal" });
   plot.append(axes(W, H, L, R, T, B, lo, hi, xMax, y));
   if (typeof startLoss === "number") {
-    plot.append(svg("line", { class: "start", x1: L, x2: W - R, y1: y(startLoss), y2: y(startLoss) }));
+    const ys0 = y(startLoss);
+    plot.append(svg("line", { class: "start", x1: L, x2: W - R, y1: ys0, y2: ys0 }));
   }
   const chains = new Map();
   ps.forEach((p) => chains.set(p.chain, [...(chains.get(p.chain) || []), p]));
@@ -636,6 +661,12 @@ function lossPlot(proposals, startLoss) {
       + (p.accepted ? " (accepted)" : ""))));
   }
   return plot;
+}
+
+function plotLegend() {
+  const key = (cls, label) => [el("span", { class: cls }), label];
+  return el("p", { class: "legend muted" }, key("key-line", "chain's loss"),
+    key("key-dot", "proposal"), key("key-dot on", "accepted"), key("key-dash", "start loss"));
 }
 
 function axes(W, H, L, R, T, B, lo, hi, xMax, y) {
@@ -672,7 +703,8 @@ function resultSection(jobId, job, result, names) {
   const table = el("table", { id: "summary" }, el("tbody", {}, rows.map(([label, v, id]) =>
     el("tr", {}, el("th", {}, label),
       el("td", { id, dataset: { value: v ?? "" } }, show(label, v))))));
-  const links = DOWNLOADS.filter((n) => names.has(n)).map((n) => el("li", {}, downloadLink(jobId, n)));
+  const links = DOWNLOADS.filter((n) => names.has(n))
+    .map((n) => el("li", {}, downloadLink(jobId, n)));
   return [table, el("ul", { id: "downloads" }, links)];
 }
 
@@ -689,7 +721,7 @@ async function viewCluster(view) {
     ev.preventDefault();
     try {
       await postJson("/v1/cluster/pool", { workers: Number(input.value) });
-      status.replaceChildren(el("p", { class: "muted" }, `asked for ${input.value} workers`));
+      status.replaceChildren(muted(`asked for ${input.value} workers`));
       await refresh();
     } catch (err) {
       status.replaceChildren(errorBox(err));
@@ -698,7 +730,7 @@ async function viewCluster(view) {
   const refresh = async () => {
     const c = await apiJson("/v1/cluster", { signal: page.abort.signal });
     box.replaceChildren(clusterView(c));
-    if (input.value === "") input.value = count(c.desired_workers ?? c.workers) ?? "";
+    if (input.value === "") input.value = c.desired_workers ?? c.workers ?? "";
   };
   view.append(el("h1", {}, "Cluster"), box);
   await refresh(); // an operator's page: the resize form only after a first answer
@@ -708,33 +740,26 @@ async function viewCluster(view) {
   }), CLUSTER_REFRESH_MS));
 }
 
-/** A count from a number, a list or an object of lists. */
-function count(v) {
-  if (typeof v === "number") return v;
-  if (Array.isArray(v)) return v.length;
-  return v === null || v === undefined ? null : v;
-}
-
+/** The answer of GET /v1/cluster (api/app.py cluster_state). */
 function clusterView(c) {
-  const util = c.utilisation ?? c.utilization;
   const stat = (id, label, value) => el("div", { class: "stat card" },
-    el("div", { class: "stat-value", id }, value ?? "–"), el("div", { class: "stat-label" }, label));
+    el("div", { class: "stat-value", id }, value ?? "–"),
+    el("div", { class: "stat-label" }, label));
+  const runners = c.runners || [];
   return el("div", { class: "stack" },
     el("div", { class: "stats" },
-      stat("cluster-workers", "workers", count(c.workers)),
-      stat("cluster-desired", "desired workers", count(c.desired_workers)),
-      stat("cluster-utilisation", "utilisation", typeof util === "number" ? pct(util) : util),
-      stat("cluster-busy", "busy", count(c.busy)),
-      stat("cluster-runners", "runners", count(c.runners))),
-    el("div", { class: "top-grid" },
+      stat("cluster-workers", "workers", c.workers),
+      stat("cluster-desired", "desired workers", c.desired_workers),
+      stat("cluster-utilisation", "utilisation", pct(c.utilisation)),
+      stat("cluster-busy", "busy", c.busy),
+      stat("cluster-runners", "runners", runners.length)),
+    el("div", { class: "grid-2" },
       el("div", { class: "card" }, el("h2", {}, "Queue depth"),
-        kvTable("cluster-queue", c.queue_depth ?? c.queue)),
+        kvTable("cluster-queue", c.queue_depth)),
       el("div", { class: "card" }, el("h2", {}, "Jobs by state"),
-        kvTable("cluster-jobs", c.jobs_by_state ?? c.jobs))),
-    Array.isArray(c.runners) && c.runners.length ? el("div", { class: "card" },
-      el("h2", {}, "Runners"), listTable("cluster-runner-list", c.runners)) : null,
-    Array.isArray(c.workers) && c.workers.length ? el("div", { class: "card" },
-      el("h2", {}, "Workers"), listTable("cluster-worker-list", c.workers)) : null);
+        kvTable("cluster-jobs", c.jobs_by_state))),
+    runners.length ? el("div", { class: "card" }, el("h2", {}, "Runners"),
+      listTable("cluster-runner-list", runners)) : null);
 }
 
 function kvTable(id, obj) {

@@ -89,19 +89,27 @@ class Tree(HTMLParser):
         self.top.text_parts.append(data)
 
 
-def chromium(url: str, *extra: str) -> str:
-    """Run headless Chromium on ``url``; its stdout."""
+def chromium(url: str, *extra: str) -> subprocess.CompletedProcess:
+    """Run headless Chromium on ``url`` (page console messages go to stderr)."""
     cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-           "--virtual-time-budget=15000", *extra, url]
+           "--enable-logging=stderr", "--virtual-time-budget=15000", *extra, url]
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == 0, f"chromium failed ({out.returncode}): {out.stderr[-2000:]}"
-    return out.stdout
+    return out
 
 
-def dom(url: str) -> Node:
-    tree = Tree()
-    tree.feed(chromium(url, "--dump-dom"))
-    return tree.root
+class Page:
+    """A dumped page: its DOM and what to show when an assertion fails."""
+
+    def __init__(self, url: str) -> None:
+        out = chromium(url, "--dump-dom")
+        tree = Tree()
+        tree.feed(out.stdout)
+        self.root = tree.root
+        console = [line for line in out.stderr.splitlines() if "CONSOLE" in line]
+        view = self.root.find(id="view")
+        self.why = (f"page text: {view[0].text()[:1500] if view else out.stdout[:1500]!r}\n"
+                    f"console: {console[-20:]}")
 
 
 def page_url(service, token: str, route: str) -> str:  # noqa: F811
@@ -121,7 +129,7 @@ def finished(service):  # noqa: F811
     """A finished small job: (token, job id, job JSON, result.json)."""
     token = service.token(role="user", name="alice")
     job_id = service.submit(token, IMAGE, SPEC)
-    job = service.wait(token, job_id, timeout=300)
+    job = service.wait(token, job_id, timeout=900)  # the first job builds the library index
     assert job["state"] == "done", job
     result = json.loads(artifact(service, token, job_id, "result.json"))
     return token, job_id, job, result
@@ -130,13 +138,14 @@ def finished(service):  # noqa: F811
 @needs_chromium
 def test_job_page_renders_a_finished_job(service, finished):  # noqa: F811
     token, job_id, job, result = finished
-    root = dom(page_url(service, token, f"job/{job_id}"))
+    page = Page(page_url(service, token, f"job/{job_id}"))
+    root = page.root
 
     state = root.find(id="job-state")
-    assert state and state[0].text().strip() == "done"
+    assert state and state[0].text().strip() == "done", page.why
 
     cards = root.find(cls="candidate")
-    assert len(cards) == result["n"] == len(result["candidates"])
+    assert len(cards) == result["n"] == len(result["candidates"]), page.why
     by_index = {int(c.attrs["data-index"]): c for c in cards}
     for rec in result["candidates"]:
         card = by_index[rec["index"]]
@@ -150,11 +159,11 @@ def test_job_page_renders_a_finished_job(service, finished):  # noqa: F811
             assert reason and reason[0].text().strip() == rec["reason"].strip(), rec
 
     plot = root.find(id="mcmc-plot")
-    assert plot and plot[0].find("svg"), "no MCMC plot"
+    assert plot and plot[0].find("svg"), page.why
     assert plot[0].find("polyline") or plot[0].find("path")
 
     summary = root.find(id="summary")
-    assert summary, "no summary table"
+    assert summary, page.why
     cell = summary[0].find(id="summary-best-loss")[0]
     best = result["best"]["loss"]
     assert math.isclose(float(cell.attrs["data-value"]), best, rel_tol=1e-9)
@@ -176,9 +185,10 @@ def test_job_page_renders_a_finished_job(service, finished):  # noqa: F811
 @needs_chromium
 def test_cluster_page_shows_workers(service):  # noqa: F811
     token = service.token(role="operator", name="ops")
-    root = dom(page_url(service, token, "cluster"))
+    page = Page(page_url(service, token, "cluster"))
+    root = page.root
     workers = root.find(id="cluster-workers")
-    assert workers, "no #cluster-workers"
+    assert workers, page.why
     assert re.fullmatch(r"\d+", workers[0].text().strip()), workers[0].text()
     assert root.find(id="cluster-queue") and root.find(id="cluster-jobs")
     me = root.find(id="me")[0].text()
@@ -188,7 +198,7 @@ def test_cluster_page_shows_workers(service):  # noqa: F811
 @needs_chromium
 def test_cluster_page_refuses_a_user(service):  # noqa: F811
     token = service.token(role="user", name="bob")
-    root = dom(page_url(service, token, "cluster"))
-    assert not root.find(id="cluster-workers")
-    errors = root.find(cls="error")
-    assert errors and "forbidden" in errors[0].text(), [e.text() for e in errors]
+    page = Page(page_url(service, token, "cluster"))
+    assert not page.root.find(id="cluster-workers"), page.why
+    errors = page.root.find(cls="error")
+    assert errors and "forbidden" in errors[0].text(), page.why
