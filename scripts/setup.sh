@@ -20,11 +20,14 @@ apt_install() {
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 }
 
-# bpy loads these at run time (X/GL client libraries, even when rendering headless).
-apt_install libxrender1 libxi6 libxkbcommon0 libsm6 libxfixes3 libxxf86vm1 libegl1 libgl1
+# bpy loads these at run time (X/GL client libraries, even when rendering headless);
+# matfarm serve starts redis-server when no MATFARM_REDIS_URL is set.
+apt_install libxrender1 libxi6 libxkbcommon0 libsm6 libxfixes3 libxxf86vm1 libegl1 libgl1 \
+  redis-server
 if [ $want_test = 1 ]; then
-  # redis-server for the job store tests; Debian's Blender 3.4.1 is the 3.x fidelity oracle.
-  apt_install redis-server blender
+  # redis-server for the job store tests; Debian's Blender 3.4.1 is the 3.x fidelity oracle;
+  # chromium drives the web UI tests.
+  apt_install redis-server blender chromium
 fi
 
 PY=${PYTHON:-python3}

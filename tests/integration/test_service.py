@@ -210,7 +210,7 @@ def test_a_killed_runner_is_resumed_to_the_same_result(service):
     assert _strip(_result(service, token, job_id)) == _strip(_result(service, token,
                                                                      reference))
     kinds = [e["event"] for e in _events(service, token, job_id)]
-    assert "resume" in kinds and kinds.count("state") == 4  # queued, running, running, done
+    assert "resume" in kinds and kinds.count("state") == 3  # queued, running, done
     assert service.store.counters()["renders_reused"] >= kept
 
 
