@@ -34,6 +34,7 @@ from matfarm.jobs.run import run_job
 from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
 
 log = logging.getLogger(__name__)
+SAMPLING_KEYS = ("tried", "valid", "n", "k", "k_target", "n_max")
 TICK_S = 0.5
 TOUCH_S = 5.0
 SWEEP_S = 600.0
@@ -169,11 +170,12 @@ class Runner:
         act = self.active.get(job_id)
         if act is None:
             return
-        brief = {k: v for k, v in info.items() if not isinstance(v, (list, dict))}
+        brief: dict[str, Any] = {}
         if stage == "mcmc":
             brief = {"mcmc_done": info["done"], "mcmc_total": info["total"],
                      "best_loss": info["best_loss"], "start_loss": info["start_loss"]}
-        if stage == "sampling":
+        elif stage == "sampling":
+            brief = {k: info[k] for k in SAMPLING_KEYS}
             store.count("candidates")
         act.progress.update(brief, stage=stage)
         now = time.monotonic()

@@ -172,7 +172,8 @@ class JobStore:
         key = keys.jobs_of(owner) if owner is not None else keys.all_jobs()
         top = f"({cursor}" if cursor is not None else "+inf"
         out: list[JobRecord] = []
-        while len(out) < limit:
+        last = None
+        while True:
             ids = self.r.zrevrangebyscore(key, top, "-inf", start=0, num=limit * 2,
                                           withscores=True)
             if not ids:
@@ -181,10 +182,10 @@ class JobStore:
                 top = f"({score}"
                 rec = self.get(raw.decode())
                 if rec is not None and (state is None or rec.state == state):
+                    if len(out) == limit:  # one more exists: there is a next page
+                        return out, last
                     out.append(rec)
-                    if len(out) == limit:
-                        return out, score
-        return out, None
+                    last = score
 
     def request_cancel(self, job_id: str) -> JobRecord:
         """Cancel a queued job now; flag a running one for its runner."""

@@ -88,6 +88,15 @@ def test_environment_is_read_only_in_settings():
                     f"{path}:{node.lineno} reads the environment"
 
 
+def test_redis_keys_are_built_only_in_jobs_keys():
+    for path, tree in _sources():
+        if path.name == "keys.py" and path.parent.name == "jobs":
+            continue
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str):
+                assert not node.value.startswith("mf:"), f"{path}:{node.lineno} builds a key"
+
+
 def test_no_print_in_package_code():
     for path, tree in _sources():
         for node in ast.walk(tree):
