@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -16,13 +17,13 @@ from pathlib import Path
 import pytest
 
 from matfarm.workers.studio import PRESETS
-from tests.service import service  # noqa: F401
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 
 REPO = Path(__file__).resolve().parents[2]
 IMAGE = REPO / "examples" / "images" / "brick_variant.jpg"
-SCREENSHOT = REPO / "docs" / "ui-job.png"
+DOCS_SCREENSHOT = REPO / "docs" / "ui-job.png"
+"""Refreshed by the test only with ``MATFARM_UPDATE_SCREENSHOT=1`` (else a temporary file)."""
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 SPEC = {"n": 6, "k": 2, "mcmc_iters": 6, "seed": 1,
         "preset": "draft" if "draft" in PRESETS else min(PRESETS, key=lambda p:
@@ -112,12 +113,12 @@ class Page:
                     f"console: {console[-20:]}")
 
 
-def page_url(service, token: str, route: str) -> str:  # noqa: F811
+def page_url(service, token: str, route: str) -> str:
     """The fragment format of app.js: ``#/<route>?token=<token>``."""
     return f"{service.url}/#/{route}?token={urllib.parse.quote(token, safe='')}"
 
 
-def artifact(service, token: str, job_id: str, name: str) -> bytes:  # noqa: F811
+def artifact(service, token: str, job_id: str, name: str) -> bytes:
     req = urllib.request.Request(f"{service.url}/v1/jobs/{job_id}/artifacts/{name}",
                                  headers={"Authorization": f"Bearer {token}"})
     with urllib.request.urlopen(req, timeout=30) as res:
@@ -125,7 +126,7 @@ def artifact(service, token: str, job_id: str, name: str) -> bytes:  # noqa: F81
 
 
 @pytest.fixture(scope="module")
-def finished(service):  # noqa: F811
+def finished(service):
     """A finished small job: (token, job id, job JSON, result.json)."""
     token = service.token(role="user", name="alice")
     job_id = service.submit(token, IMAGE, SPEC)
@@ -136,7 +137,7 @@ def finished(service):  # noqa: F811
 
 
 @needs_chromium
-def test_job_page_renders_a_finished_job(service, finished):  # noqa: F811
+def test_job_page_renders_a_finished_job(service, finished):
     token, job_id, job, result = finished
     page = Page(page_url(service, token, f"job/{job_id}"))
     root = page.root
@@ -174,16 +175,18 @@ def test_job_page_renders_a_finished_job(service, finished):  # noqa: F811
     links = {a.attrs.get("data-name") for a in root.find(id="downloads")[0].find("a")}
     assert {"best.py", "best_vlmaterial.py", "best.jpg", "result.json"} <= links
 
-    SCREENSHOT.unlink(missing_ok=True)
-    chromium(page_url(service, token, f"job/{job_id}"), f"--screenshot={SCREENSHOT}",
+    shot = DOCS_SCREENSHOT if os.environ.get("MATFARM_UPDATE_SCREENSHOT") == "1" else \
+        service.root / "ui-job.png"
+    shot.unlink(missing_ok=True)
+    chromium(page_url(service, token, f"job/{job_id}"), f"--screenshot={shot}",
              "--window-size=1280,1600")
-    data = SCREENSHOT.read_bytes()
+    data = shot.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     assert len(data) > 10_000
 
 
 @needs_chromium
-def test_cluster_page_shows_workers(service):  # noqa: F811
+def test_cluster_page_shows_workers(service):
     token = service.token(role="operator", name="ops")
     page = Page(page_url(service, token, "cluster"))
     root = page.root
@@ -196,7 +199,7 @@ def test_cluster_page_shows_workers(service):  # noqa: F811
 
 
 @needs_chromium
-def test_cluster_page_refuses_a_user(service):  # noqa: F811
+def test_cluster_page_refuses_a_user(service):
     token = service.token(role="user", name="bob")
     page = Page(page_url(service, token, "cluster"))
     assert not page.root.find(id="cluster-workers"), page.why
