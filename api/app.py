@@ -346,6 +346,10 @@ def _prometheus(state: dict[str, Any], counters: dict[str, float]) -> str:
               "# HELP matfarm_candidates_total Candidates the samplers produced.",
               "# TYPE matfarm_candidates_total counter",
               f"matfarm_candidates_total {counters.get('candidates', 0.0)}",
+              "# HELP matfarm_sampler_seconds_total Time jobs waited for their samplers"
+              " (candidates_total / this: sampler throughput).",
+              "# TYPE matfarm_sampler_seconds_total counter",
+              f"matfarm_sampler_seconds_total {counters.get('sampler_seconds', 0.0)}",
               "# HELP matfarm_renders_total Renders finished.",
               "# TYPE matfarm_renders_total counter",
               f"matfarm_renders_total {counters.get('renders', 0.0)}",

@@ -162,6 +162,7 @@ class Runner:
                     if job_id in self.active else r.progress
             store.update(job_id, done)
             store.count("renders_reused", kept.reused)
+            store.count("sampler_seconds", result.timings.get("sampling_sampler", 0.0))
         store.ack(priority, entry)
 
     def _progress(self, job_id: str, kept: KeptRenders, stage: str, info: dict) -> None:

@@ -115,7 +115,8 @@ def test_auth_and_tenant_isolation(service):
     assert cluster.status_code == 200 and cluster.json()["workers"] >= 1
     metrics = service.request("GET", "/metrics", ops).text
     for name in ("matfarm_queue_depth", "matfarm_jobs", "matfarm_render_seconds_bucket",
-                 "matfarm_worker_utilisation", "matfarm_candidates_total"):
+                 "matfarm_worker_utilisation", "matfarm_candidates_total",
+                 "matfarm_sampler_seconds_total"):
         assert name in metrics
     assert service.request("GET", "/v1/me", bob).json() == {"owner": "bob", "role": "user"}
     service.wait(alice, job_id)
