@@ -102,7 +102,8 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
     wsettings = WorkerSettings(render=RenderSettings(threads=threads),
                                group_library=env.node_groups, python=env.worker_python,
                                max_nodes=env.max_nodes)
-    shared = SharedPool(RayRenderPool(workers, wsettings, render_threads=max(1, threads or 1)))
+    # One CPU reserved per worker, so operators can grow the pool to the cluster's CPUs.
+    shared = SharedPool(RayRenderPool(workers, wsettings, render_threads=1))
     cache = Path(env.cache_dir).expanduser()
     gpus = info.resources.get("GPU", 0) > 0
 

@@ -119,6 +119,15 @@ def test_auth_and_tenant_isolation(service):
                  "matfarm_sampler_seconds_total"):
         assert name in metrics
     assert service.request("GET", "/v1/me", bob).json() == {"owner": "bob", "role": "user"}
+    for workers in (2, 1):  # operators resize the runner's pool while it runs
+        resp = service.request("POST", "/v1/cluster/pool", ops, json={"workers": workers})
+        assert resp.status_code == 202
+        end = time.monotonic() + 60
+        while service.request("GET", "/v1/cluster", ops).json()["workers"] != workers:
+            assert time.monotonic() < end, service.logs()
+            time.sleep(0.5)
+    assert service.request("POST", "/v1/cluster/pool", ops, json={"workers": 0}
+                           ).status_code == 422
     service.wait(alice, job_id)
     for bad in ("../../etc/passwd", "candidates/../../x", "%2e%2e/redis/appendonly.aof",
                 "renders/x.msgpack", "upload.jpg"):
@@ -250,3 +259,18 @@ def test_cli_submit_status_and_token(service, tmp_path):
                           "--server", service.url, "--token", token, "--spec", '{"k": 0}'],
                          capture_output=True, text=True, env=env, timeout=60)
     assert bad.returncode == 2 and "HTTP 422" in bad.stderr and "k must be" in bad.stderr
+
+
+def test_serve_tools_start_a_local_redis_when_none_is_configured(tmp_path):
+    from matfarm.api.service import LOCAL_PORT, _reachable
+
+    if _reachable(LOCAL_PORT):
+        pytest.skip(f"something already listens on the local Redis port {LOCAL_PORT}")
+    env = {k: v for k, v in os.environ.items() if k != "MATFARM_REDIS_URL"}
+    env["MATFARM_DATA_DIR"] = str(tmp_path)
+    made = subprocess.run([sys.executable, "-m", "matfarm.cli", "token", "create", "--name",
+                           "gina", "--role", "operator"], capture_output=True, text=True,
+                          env=env, timeout=60)
+    assert made.returncode == 0, made.stderr
+    assert (tmp_path / "redis" / "appendonlydir").is_dir()  # AOF on, under the data folder
+    assert not _reachable(LOCAL_PORT)  # stopped again
