@@ -158,8 +158,10 @@ class Runner:
                 _end(r, "done" if result.best is not None else "failed",
                      None if result.best is not None else "no candidate was valid")
                 r.summary = summary
-                r.progress = {**r.progress, **self.active[job_id].progress} \
-                    if job_id in self.active else r.progress
+                if job_id in self.active:
+                    r.progress = {**r.progress, **{k: v for k, v in
+                                                   self.active[job_id].progress.items()
+                                                   if not k.startswith("_")}}
             store.update(job_id, done)
             store.count("renders_reused", kept.reused)
             store.count("sampler_seconds", result.timings.get("sampling_sampler", 0.0))

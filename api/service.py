@@ -3,10 +3,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import shutil
 import socket
 import subprocess
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -70,6 +72,20 @@ class Paths:
     @property
     def redis(self) -> Path:
         return self.root / "redis"
+
+
+@contextlib.contextmanager
+def service_store(env: Any) -> Iterator[JobStore]:
+    """The job store, with a local Redis started (and stopped after) when none is set."""
+    proc = None
+    if env.redis_url is None:
+        proc = start_local_redis(Paths(Path(env.data_dir).expanduser()).redis)
+    try:
+        yield open_store(env)
+    finally:
+        if proc is not None:
+            proc.terminate()
+            proc.wait(timeout=30)
 
 
 def open_store(env: Any) -> JobStore:

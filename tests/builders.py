@@ -52,3 +52,16 @@ def flat_principled_program(color=(0.05, 0.15, 0.6, 1.0), roughness=0.2) -> str:
         f"bsdf.inputs[0].default_value = {list(color)}",
         f"bsdf.inputs[9].default_value = {roughness}",
     )
+
+
+TIMINGS = {"timings", "exec_s", "render_s", "workers", "input"}
+"""result.json fields that legitimately differ between equal runs."""
+
+
+def strip_timings(value):
+    """``value`` (a result.json as JSON) without :data:`TIMINGS` fields, recursively."""
+    if isinstance(value, dict):
+        return {k: strip_timings(v) for k, v in value.items() if k not in TIMINGS}
+    if isinstance(value, list):
+        return [strip_timings(v) for v in value]
+    return value

@@ -15,7 +15,6 @@ import asyncio
 import signal
 import subprocess
 import sys
-from pathlib import Path
 from typing import Any
 
 from matfarm.errors import MatfarmError
@@ -40,25 +39,18 @@ def add_parser(sub: Any, name: str) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Serve until stopped."""
-    from matfarm.api.service import Paths, open_store, start_local_redis
+    from matfarm.api.service import service_store
     from matfarm.settings import load_settings
 
     env = load_settings()
-    redis_proc = None
     try:
-        if env.redis_url is None:
-            redis_proc = start_local_redis(Paths(Path(env.data_dir).expanduser()).redis)
-        store = open_store(env)
-        if args.command == "runner":
-            return _runner(env, store, args)
-        return _serve(env, store, args)
+        with service_store(env) as store:
+            if args.command == "runner":
+                return _runner(env, store, args)
+            return _serve(env, store, args)
     except MatfarmError as err:
         sys.stderr.write(f"matfarm {args.command}: {err}\n")
         return 2
-    finally:
-        if redis_proc is not None:
-            redis_proc.terminate()
-            redis_proc.wait(timeout=30)
 
 
 def _runner(env: Any, store: Any, args: argparse.Namespace) -> int:

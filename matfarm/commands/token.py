@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 from typing import Any
 
 from matfarm.errors import MatfarmError
@@ -23,21 +22,14 @@ def add_parser(sub: Any, name: str) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Print the new token."""
-    from matfarm.api.service import Paths, open_store, start_local_redis
+    from matfarm.api.service import service_store
     from matfarm.settings import load_settings
 
-    env = load_settings()
-    proc = None
     try:
-        if env.redis_url is None:
-            proc = start_local_redis(Paths(Path(env.data_dir).expanduser()).redis)
-        token = open_store(env).create_token(args.name, args.role)
+        with service_store(load_settings()) as store:
+            token = store.create_token(args.name, args.role)
     except MatfarmError as err:
         sys.stderr.write(f"matfarm token: {err}\n")
         return 2
-    finally:
-        if proc is not None:
-            proc.terminate()
-            proc.wait(timeout=30)
     sys.stdout.write(token + "\n")
     return 0

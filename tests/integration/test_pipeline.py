@@ -23,13 +23,12 @@ from matfarm.jobs.run import Farm, run_job
 from matfarm.workers.protocol import RenderRequest
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
-from tests.builders import noise_program
+from tests.builders import noise_program, strip_timings
 from tests.conftest import HOSTILE
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 FAST = RenderSettings(samples=1, threads=1)
 SPEC = JobSpec(n=6, k=2, mcmc_iters=4, mcmc_batch=2, seed=7)
-TIMINGS = {"timings", "exec_s", "render_s", "workers", "input"}
 
 
 @pytest.fixture(scope="module")
@@ -57,13 +56,6 @@ def cache(tmp_path_factory):
     return tmp_path_factory.mktemp("cache")
 
 
-def _strip(value):
-    if isinstance(value, dict):
-        return {k: _strip(v) for k, v in value.items() if k not in TIMINGS}
-    if isinstance(value, list):
-        return [_strip(v) for v in value]
-    return value
-
 
 def _ray_farm(workers, cache, pool_cls=RayRenderPool):
     from matfarm.actors.sampler import SamplerPool
@@ -78,7 +70,7 @@ def _run(farm, image, out, spec=SPEC):
         result = asyncio.run(run_job(image, spec, farm, out))
     finally:
         farm.pool.close()
-    return result, _strip(json.loads((out / "result.json").read_text()))
+    return result, strip_timings(json.loads((out / "result.json").read_text()))
 
 
 _RESULTS = {}

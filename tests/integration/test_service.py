@@ -17,20 +17,13 @@ import zlib
 import pytest
 from PIL import Image
 
+from tests.builders import strip_timings
 from tests.service import ROOT
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
 SMALL = {"n": 4, "k": 2, "mcmc_iters": 4, "preset": "draft", "seed": 1}
-TIMINGS = {"timings", "exec_s", "render_s", "input", "workers"}
 
-
-def _strip(value):
-    if isinstance(value, dict):
-        return {k: _strip(v) for k, v in value.items() if k not in TIMINGS}
-    if isinstance(value, list):
-        return [_strip(v) for v in value]
-    return value
 
 
 def _result(service, token, job_id):
@@ -217,8 +210,8 @@ def test_a_killed_runner_is_resumed_to_the_same_result(service):
     service.start_runner()
     job = service.wait(token, job_id, timeout=600)
     assert job["state"] == "done" and job["attempts"] == 2, service.logs()
-    assert _strip(_result(service, token, job_id)) == _strip(_result(service, token,
-                                                                     reference))
+    resumed, uninterrupted = (_result(service, token, j) for j in (job_id, reference))
+    assert strip_timings(resumed) == strip_timings(uninterrupted)
     kinds = [e["event"] for e in _events(service, token, job_id)]
     assert "resume" in kinds and kinds.count("state") == 3  # queued, running, done
     assert service.store.counters()["renders_reused"] >= kept
