@@ -81,7 +81,7 @@ def test_a_job_end_to_end_through_the_api(service):
     later = _events(service, token, job["id"], headers={"Last-Event-ID": events[-3]["id"]})
     assert [e["id"] for e in later] == [e["id"] for e in events[-2:]]
     listed = service.request("GET", "/v1/jobs?state=done&limit=1", token).json()
-    assert listed["jobs"][0]["id"] == job["id"] and listed["next_cursor"] is not None
+    assert [j["id"] for j in listed["jobs"]] == [job["id"]] and listed["next_cursor"] is None
     api = service.request("GET", "/openapi.json", None).json()
     assert {"/v1/jobs", "/v1/jobs/{job_id}/events", "/v1/cluster"} <= set(api["paths"])
     assert service.request("GET", "/healthz", None).status_code == 200
@@ -122,6 +122,14 @@ def test_auth_and_tenant_isolation(service):
     assert service.request("POST", "/v1/cluster/pool", ops, json={"workers": 0}
                            ).status_code == 422
     service.wait(alice, job_id)
+    extra = service.submit(alice, EXAMPLE, {**SMALL, "n": 2, "k": 1, "mcmc_iters": 0})
+    assert service.request("POST", f"/v1/jobs/{extra}/cancel", alice).status_code == 200
+    assert service.wait(alice, extra, timeout=120)["state"] == "cancelled"
+    first = service.request("GET", "/v1/jobs?limit=1", alice).json()  # newest first
+    assert [j["id"] for j in first["jobs"]] == [extra] and first["next_cursor"] is not None
+    rest = service.request("GET", f"/v1/jobs?limit=1&cursor={first['next_cursor']}",
+                           alice).json()
+    assert rest["jobs"][0]["id"] == job_id
     for bad in ("../../etc/passwd", "candidates/../../x", "%2e%2e/redis/appendonly.aof",
                 "renders/x.msgpack", "upload.jpg"):
         assert service.request("GET", f"/v1/jobs/{job_id}/artifacts/{bad}",
