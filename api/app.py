@@ -78,7 +78,8 @@ class Context:
     def own(self, job_id: str, who: tuple[str, str]) -> JobRecord:
         """The job, if ``who`` may see it (a 404 otherwise, also for others' jobs)."""
         try:
-            rec = self.store.get(job_id) if self.store.folder(job_id) else None
+            self.store.folder(job_id)  # only a server-made id can name a job
+            rec = self.store.get(job_id)
         except InputError:
             rec = None
         if rec is None or (rec.owner != who[0] and who[1] != "operator"):

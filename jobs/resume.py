@@ -42,6 +42,7 @@ class KeptRenders:
         self.keys: dict[Hashable, str] = {}
         self.reused = 0
         self.rendered = 0
+        self._kept = sum(1 for _ in folder.glob("*.msgpack"))
 
     @property
     def size(self) -> int:
@@ -50,7 +51,7 @@ class KeptRenders:
 
     def kept(self) -> int:
         """Renders on disk."""
-        return sum(1 for _ in self.folder.glob("*.msgpack"))
+        return self._kept
 
     def submit(self, tag: Hashable, req: RenderRequest) -> None:
         """Answer from disk when this render was done before, else render it."""
@@ -61,6 +62,7 @@ class KeptRenders:
                 result = _DECODE.decode(path.read_bytes())
             except msgspec.DecodeError:
                 path.unlink()  # a torn write: render again
+                self._kept -= 1
             else:
                 self.reused += 1
                 self.ready.append((tag, msgspec.structs.replace(result,
@@ -78,7 +80,9 @@ class KeptRenders:
         if key is not None and result.error_kind not in ("cancelled", "crash", "timeout"):
             tmp = self.folder / f".{key}.{os.getpid()}.tmp"
             tmp.write_bytes(_RESULT.encode(result))
-            tmp.replace(self.folder / f"{key}.msgpack")
+            final = self.folder / f"{key}.msgpack"
+            self._kept += not final.exists()
+            tmp.replace(final)
         self.rendered += 1
         return tag, result
 

@@ -127,37 +127,52 @@ def lora_scale(config: dict[str, Any]) -> float:
 _LORA = re.compile(r"^(?P<module>.+)\.lora_(?P<ab>[AB])(?:\.(?P<adapter>[^.]+))?\.weight$")
 
 
-def merge_lora(model: Any, checkpoint: Path) -> tuple[int, float]:
-    """Merge the checkpoint's LoRA into ``model`` in place; (pairs merged, scale)."""
-    import torch
-
+def read_lora(model: Any, checkpoint: Path) -> tuple[Path, dict[str, Any],
+                                                     dict[str, dict[str, Any]]] | None:
+    """The checkpoint's LoRA: (file, adapter config, {model module name: {"A", "B"}});
+    None when it has no adapter file. Every tensor must be an A/B half of a linear layer of
+    ``model``."""
     path = adapter_file(checkpoint)
     if path is None:
-        return 0, 0.0
+        return None
     cfg_path = checkpoint / ADAPTER_CONFIG
     if not cfg_path.is_file():
         raise InputError(f"{checkpoint}: {path.name} has no {ADAPTER_CONFIG} beside it")
     config = json.loads(cfg_path.read_text(encoding="utf-8"))
-    scale = lora_scale(config)
+    names = {n for n, _ in model.named_modules()}
     pairs: dict[str, dict[str, Any]] = {}
     for key, tensor in _load_tensors(path).items():
         m = _LORA.match(_strip(key))
         if m is None:
             raise InputError(f"{path}: {key} is not a LoRA A/B weight (adapters with"
                              " modules_to_save or other extras are not supported)")
-        pairs.setdefault(m["module"], {})[m["ab"]] = tensor
+        name = _to_model_name(m["module"], names)
+        if name is None:
+            raise InputError(f"{path}: LoRA weights for {m['module']} match no linear layer"
+                             " of the model")
+        pairs.setdefault(name, {})[m["ab"]] = tensor
+    for name, ab in pairs.items():
+        if set(ab) != {"A", "B"}:
+            raise InputError(f"{path}: LoRA weights for {name} lack their A or B half")
+    return path, config, pairs
+
+
+def merge_lora(model: Any, checkpoint: Path) -> tuple[int, float]:
+    """Merge the checkpoint's LoRA into ``model`` in place; (pairs merged, scale)."""
+    import torch
+
+    found = read_lora(model, checkpoint)
+    if found is None:
+        return 0, 0.0
+    path, config, pairs = found
+    scale = lora_scale(config)
     modules = dict(model.named_modules())
-    names = set(modules)
     with torch.no_grad():
-        for key, ab in pairs.items():
-            name = _to_model_name(key, names)
-            if name is None or "A" not in ab or "B" not in ab:
-                raise InputError(f"{path}: LoRA weights for {key} match no linear layer of"
-                                 " the model, or lack their A or B half")
+        for name, ab in pairs.items():
             weight = modules[name].weight
             delta = (ab["B"].float() @ ab["A"].float()) * scale
             if tuple(delta.shape) != tuple(weight.shape):
-                raise InputError(f"{path}: LoRA for {key} is {tuple(delta.shape)}, the layer"
+                raise InputError(f"{path}: LoRA for {name} is {tuple(delta.shape)}, the layer"
                                  f" is {tuple(weight.shape)}")
             weight += delta.to(weight.dtype)
     return len(pairs), scale
@@ -210,21 +225,15 @@ def split_for_vllm(base: Path, checkpoint: Path, out: Path, lora_out: Path,
 
     model, processor = load_base(base, dtype)
     report = MergeReport(projector_tensors=load_projector(model, checkpoint))
-    path = adapter_file(checkpoint)
-    if path is None:
+    found = read_lora(model, checkpoint)
+    if found is None:
         raise InputError(f"{checkpoint}: no adapter file to split out")
-    config = json.loads((checkpoint / ADAPTER_CONFIG).read_text(encoding="utf-8"))
+    _, config, pairs = found
     report.scale = lora_scale(config)
-    modules = dict(model.named_modules())
-    tensors, targets = {}, set()  # targets: full module names (the vision tower has the
-    # same short names as the language model)
-    for key, tensor in _load_tensors(path).items():
-        m = _LORA.match(_strip(key))
-        name = _to_model_name(m["module"], set(modules)) if m else None
-        if name is None:
-            raise InputError(f"{path}: {key} matches no linear layer of the model")
-        tensors[f"{PEFT_PREFIX}{name}.lora_{m['ab']}.weight"] = tensor.to(torch.float32)
-        targets.add(name)
+    # Full module names as targets: the vision tower has the language model's short names.
+    tensors = {f"{PEFT_PREFIX}{name}.lora_{ab}.weight": t.to(torch.float32)
+               for name, halves in pairs.items() for ab, t in halves.items()}
+    targets = set(pairs)
     report.lora_pairs = len(tensors) // 2
     lora_out.mkdir(parents=True, exist_ok=True)
     save_file(tensors, str(lora_out / "adapter_model.safetensors"))
