@@ -234,6 +234,8 @@ def _portable_tokenizer_config(out: Path) -> None:
 
 def part_vllm(args: argparse.Namespace) -> dict[str, Any]:
     """One job of N through vLLM's offline engine."""
+    import msgspec
+
     start = time.perf_counter()
     try:
         import vllm
@@ -246,16 +248,16 @@ def part_vllm(args: argparse.Namespace) -> dict[str, Any]:
     processor = AutoProcessor.from_pretrained(str(args.workdir))
     prompt = processor.apply_chat_template(conversation("finetuned"), add_generation_prompt=True)
     image = Image.open(args.image).convert("RGB")
-    t = time.perf_counter()
-    llm = vllm.LLM(model=str(args.workdir), max_model_len=TEXT["max_position_embeddings"],
-                   limit_mm_per_prompt={"image": 1}, dtype="bfloat16", seed=0,
-                   gpu_memory_utilization=args.gpu_memory_utilization,
-                   enforce_eager=args.enforce_eager)
+    from matfarm.samplers.vllm_backend import VLLMSettings, engine_args, sampling_params
+
+    t = time.perf_counter()  # the engine the vllm sampler configures, offline
+    llm = vllm.LLM(**engine_args(VLLMSettings(
+        model=str(args.workdir), dtype="bfloat16", max_model_len=TEXT["max_position_embeddings"],
+        gpu_memory_utilization=args.gpu_memory_utilization)), enforce_eager=args.enforce_eager)
     row = {"part": "vllm", "vllm": vllm.__version__, "startup_s": time.perf_counter() - t,
            "enforce_eager": args.enforce_eager,
            "gpu_memory_utilization": args.gpu_memory_utilization}
-    warm = vllm.SamplingParams(n=1, temperature=p.temperature, top_k=p.top_k, top_p=p.top_p,
-                               max_tokens=16, ignore_eos=True, seed=1)
+    warm = sampling_params(msgspec.structs.replace(p, max_tokens=16), 1)
     t = time.perf_counter()
     llm.generate([{"prompt": prompt, "multi_modal_data": {"image": ImageOps.mirror(image)}}],
                  warm, use_tqdm=False)
@@ -264,9 +266,7 @@ def part_vllm(args: argparse.Namespace) -> dict[str, Any]:
     left = args.deadline_s - (time.perf_counter() - start)
     if left < 30:
         return {**row, "status": f"stopped: {left:.0f} s left after start-up"}
-    params = [vllm.SamplingParams(n=1, temperature=p.temperature, top_k=p.top_k,
-                                  top_p=p.top_p, max_tokens=p.max_tokens, ignore_eos=True,
-                                  seed=candidate_seed(0, i)) for i in range(args.n)]
+    params = [sampling_params(p, candidate_seed(0, i)) for i in range(args.n)]
     requests = [{"prompt": prompt, "multi_modal_data": {"image": image}}
                 for _ in range(args.n)]
     t = time.perf_counter()
