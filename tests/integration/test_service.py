@@ -104,7 +104,10 @@ def test_auth_and_tenant_isolation(service):
     assert service.request("GET", "/v1/cluster", alice).status_code == 403
     assert service.request("POST", "/v1/cluster/pool", alice, json={"workers": 2}
                            ).status_code == 403
-    cluster = service.request("GET", "/v1/cluster", ops)
+    end = time.monotonic() + 120  # the runner may still be starting its pool
+    while (cluster := service.request("GET", "/v1/cluster", ops)).json().get("workers") == 0:
+        assert time.monotonic() < end, service.logs()
+        time.sleep(0.5)
     assert cluster.status_code == 200 and cluster.json()["workers"] >= 1
     metrics = service.request("GET", "/metrics", ops).text
     for name in ("matfarm_queue_depth", "matfarm_jobs", "matfarm_render_seconds_bucket",
