@@ -1,0 +1,85 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Shared by the batch commands (``eval``, ``library build``, ``augment``): farm options, the
+farm itself and a batch progress bar."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from typing import Any
+
+from matfarm.errors import MatfarmError
+
+
+def add_farm_options(p: Any) -> None:
+    """Options every batch command takes."""
+    p.add_argument("--workers", type=int, default=None,
+                   help="render workers (default: one per 4 CPU cores, at least one)")
+    p.add_argument("--parallel", type=int, default=None,
+                   help="items run at once (default: twice the workers)")
+    p.add_argument("--sampler-replicas", type=int, default=None,
+                   help="sampler replicas (default: MATFARM_SAMPLER_REPLICAS or 1)")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="on resume, run the items that failed before again")
+    p.add_argument("--local", action="store_true", help="no Ray: workers in this process")
+
+
+def check_farm_options(args: argparse.Namespace) -> None:
+    """Raise MatfarmError for farm options out of bounds."""
+    for name in ("workers", "parallel", "sampler_replicas"):
+        value = getattr(args, name, None)
+        if value is not None and value < 1:
+            raise MatfarmError(f"--{name.replace('_', '-')} must be at least 1")
+
+
+def open_farm(args: argparse.Namespace, preset: str = "default") -> tuple[Any, Any]:
+    """(farm, stop): the farm ``matfarm run`` would use; call ``stop`` (when not None) and
+    ``farm.pool.close()`` at the end."""
+    from matfarm.commands.run import _farm
+    from matfarm.workers.studio import PRESETS
+
+    return _farm(args, PRESETS[preset])
+
+
+def parallel_of(args: argparse.Namespace, farm: Any) -> int:
+    """Items at once: ``--parallel`` or twice the pool's workers."""
+    return args.parallel or max(1, 2 * farm.pool.size)
+
+
+class BatchBar:
+    """One progress line for a batch on stderr (items done / failed / total)."""
+
+    def __init__(self, command: str, stream: Any = sys.stderr) -> None:
+        self.command, self.stream = command, stream
+        self.tty = getattr(stream, "isatty", lambda: False)()
+        self.last = ""
+        self.shown = 0.0
+
+    def __call__(self, stage: str, info: dict[str, Any]) -> None:
+        """Progress callback for :func:`matfarm.jobs.batch.run_items`."""
+        if "total" not in info:
+            return
+        total, done, failed = info["total"], info["done"], info["failed"]
+        fill = int(24 * (done + failed) / total) if total else 24
+        line = (f"{self.command} {stage} [{'#' * fill}{'.' * (24 - fill)}] {done + failed}/"
+                f"{total} items, {failed} failed")
+        if info.get("resumed"):
+            line += f", {info['resumed']} from before"
+        if info.get("state") == "failed":
+            self.stream.write(("\n" if self.tty else "") +
+                              f"{self.command}: {info['item']} failed: {info['error']}\n")
+        now = time.monotonic()
+        if self.tty:
+            self.stream.write("\r" + line.ljust(len(self.last)))
+        elif line != self.last and (now - self.shown > 2 or info.get("state") != "start"):
+            self.stream.write(line + "\n")
+            self.shown = now
+        self.stream.flush()
+        self.last = line
+
+    def end(self) -> None:
+        """Finish the current line."""
+        if self.tty and self.last:
+            self.stream.write("\n")
+            self.last = ""
