@@ -53,8 +53,14 @@ class PoolView:
         return tag, res
 
     def cancel(self, tags: Iterable[Hashable]) -> None:
-        """Withdraw or abort some of this job's requests."""
-        tags = set(tags) & self.outstanding
+        """Withdraw or abort some of this job's requests (results of theirs that finished but
+        were not taken yet are dropped too)."""
+        tags = set(tags)
+        if not self.results.empty():
+            kept = [x for x in _drain(self.results) if x[0] not in tags]
+            for x in kept:
+                self.results.put_nowait(x)
+        tags &= self.outstanding
         self.outstanding -= tags
         self.shared.pool.cancel((self.job, t) for t in tags)
 
@@ -70,6 +76,13 @@ class PoolView:
         """Cancel everything this job still has in the pool."""
         self.cancel(set(self.outstanding))
         self.shared.views.pop(self.job, None)
+
+
+def _drain(queue: asyncio.Queue) -> list[Any]:
+    out = []
+    while not queue.empty():
+        out.append(queue.get_nowait())
+    return out
 
 
 class SharedPool:

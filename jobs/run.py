@@ -9,6 +9,7 @@ render as its preview) and ``candidates/`` (every counted candidate's program an
 
 from __future__ import annotations
 
+import asyncio
 import functools
 import io
 import time
@@ -95,25 +96,46 @@ class Farm:
     threads: int | None = None
     """Render threads to use with the spec's preset (when ``render_settings`` is None)."""
 
+    def settings_for(self, preset: str) -> RenderSettings:
+        """What this farm renders a job of render preset ``preset`` with."""
+        if self.render_settings is not None:
+            return self.render_settings
+        settings = PRESETS[preset]
+        return settings if self.threads is None else settings.replace(threads=self.threads)
+
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
                   progress: Progress = _quiet) -> JobResult:
     """Run the pipeline on ``image`` and write the output directory ``out``."""
     spec.check()
     t_start = time.monotonic()
-    target = prepare_input(image)
+    target = await asyncio.to_thread(prepare_input, image)
     out.mkdir(parents=True, exist_ok=True)
     (out / "input.jpg").write_bytes(target)
-    settings = farm.render_settings or PRESETS[spec.preset]
-    if farm.render_settings is None and farm.threads is not None:
-        settings = settings.replace(threads=farm.threads)
+    settings = farm.settings_for(spec.preset)
     metric = choose_metric(spec.metric)
-    scorer = farm.make_scorer(metric, target)
+    scorer = await _make_scorer(farm, metric, target)
     try:
         return await _run(image, spec, farm, out, progress, target, settings, scorer, t_start)
     finally:
-        if hasattr(scorer, "close"):
-            scorer.close()
+        _close(scorer)
+
+
+def _close(scorer: Any) -> None:
+    if hasattr(scorer, "close"):
+        scorer.close()
+
+
+async def _make_scorer(farm: Farm, metric: str, target: bytes) -> Any:
+    """The job's scorer, made off the event loop (placing a scorer actor can wait for a free
+    scorer slot while other jobs go on); one made after the job was cancelled is closed."""
+    making = asyncio.ensure_future(asyncio.to_thread(farm.make_scorer, metric, target))
+    try:
+        return await asyncio.shield(making)
+    except asyncio.CancelledError:
+        making.add_done_callback(
+            lambda f: None if f.cancelled() or f.exception() else _close(f.result()))
+        raise
 
 
 async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Progress,

@@ -40,11 +40,15 @@ class JobRecord(msgspec.Struct, kw_only=True):
 
     id: str
     owner: str
+    kind: str = "run"
+    """``run`` (one image through the pipeline) or a batch: ``eval``, ``library``,
+    ``augment``."""
     state: str = "queued"
     priority: str = "normal"
     spec: dict[str, Any] = {}
     image: str = ""
-    """The uploaded file's name inside the job's artifact folder."""
+    """The uploaded file's (a batch: the inputs folder's) name inside the job's artifact
+    folder."""
     created: float = 0.0
     started: float | None = None
     finished: float | None = None
@@ -97,6 +101,31 @@ class JobStore:
                idempotency_key: str | None = None) -> tuple[JobRecord, bool]:
         """Store and queue a job; (record, created). A repeated idempotency key returns the
         job it created first (created False)."""
+        name = f"upload{suffix}"
+
+        def write(folder: Path) -> str:
+            (folder / name).write_bytes(image)
+            return name
+        return self._create(owner, "run", msgspec.to_builtins(spec), priority, write,
+                            idempotency_key)
+
+    def create_batch(self, owner: str, kind: str, spec: dict[str, Any], priority: str,
+                     files: list[tuple[str, bytes]],
+                     idempotency_key: str | None = None) -> tuple[JobRecord, bool]:
+        """Store and queue a batch whose inputs are ``files`` (checked relative paths);
+        (record, created) as :meth:`create`."""
+        def write(folder: Path) -> str:
+            inputs = folder / "inputs"
+            for rel, data in files:
+                path = inputs / rel
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(data)
+            return "inputs"
+        return self._create(owner, kind, spec, priority, write, idempotency_key)
+
+    def _create(self, owner: str, kind: str, spec: dict[str, Any], priority: str,
+                write: Callable[[Path], str],
+                idempotency_key: str | None) -> tuple[JobRecord, bool]:
         if priority not in keys.PRIORITIES:
             raise InputError(f"priority must be one of {', '.join(keys.PRIORITIES)}")
         job_id = uuid.uuid4().hex
@@ -112,10 +141,9 @@ class JobStore:
                 raise InputError("a job with this idempotency key is still being created")
         folder = self.folder(job_id)
         folder.mkdir(parents=True)
-        name = f"upload{suffix}"
-        (folder / name).write_bytes(image)
-        rec = JobRecord(id=job_id, owner=owner, priority=priority, image=name,
-                        spec=msgspec.to_builtins(spec), created=time.time())
+        name = write(folder)
+        rec = JobRecord(id=job_id, owner=owner, kind=kind, priority=priority, image=name,
+                        spec=spec, created=time.time())
         pipe = self.r.pipeline()
         pipe.hset(keys.job(job_id), "data", msgspec.json.encode(rec))
         pipe.zadd(keys.jobs_of(owner), {job_id: rec.created})

@@ -34,17 +34,26 @@ def check_farm_options(args: argparse.Namespace) -> None:
 
 
 def open_farm(args: argparse.Namespace, preset: str = "default") -> tuple[Any, Any]:
-    """(farm, stop): the farm ``matfarm run`` would use; call ``stop`` (when not None) and
-    ``farm.pool.close()`` at the end."""
+    """(farm, stop): the farm ``matfarm run`` would use, with a scorer slot for each of
+    :func:`parallel_of` items at once; call ``stop`` (when not None) and ``farm.pool.close()``
+    at the end."""
     from matfarm.commands.run import _farm
     from matfarm.workers.studio import PRESETS
 
-    return _farm(args, PRESETS[preset])
+    return _farm(args, PRESETS[preset], jobs=parallel_of(args))
 
 
-def parallel_of(args: argparse.Namespace, farm: Any) -> int:
-    """Items at once: ``--parallel`` or twice the pool's workers."""
-    return args.parallel or max(1, 2 * farm.pool.size)
+def parallel_of(args: argparse.Namespace, farm: Any = None) -> int:
+    """Items at once: ``--parallel``, or twice the render workers."""
+    import os
+
+    from matfarm.cluster.resources import worker_plan
+
+    if args.parallel:
+        return args.parallel
+    workers = farm.pool.size if farm is not None else \
+        worker_plan(os.cpu_count() or 1, args.workers)[0]
+    return max(1, 2 * workers)
 
 
 class BatchBar:
@@ -62,7 +71,8 @@ class BatchBar:
             return
         total, done, failed = info["total"], info["done"], info["failed"]
         fill = int(24 * (done + failed) / total) if total else 24
-        line = (f"{self.command} {stage} [{'#' * fill}{'.' * (24 - fill)}] {done + failed}/"
+        label = self.command if stage == self.command else f"{self.command} {stage}"
+        line = (f"{label} [{'#' * fill}{'.' * (24 - fill)}] {done + failed}/"
                 f"{total} items, {failed} failed")
         if info.get("resumed"):
             line += f", {info['resumed']} from before"

@@ -129,7 +129,8 @@ def _summary(result: Any, out: Path) -> str:
     return "\n".join(f"  {k:<{width}}  {v}" for k, v in rows) + "\n"
 
 
-def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
+def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, Any]:
+    """(farm, stop) for ``jobs`` jobs at once (each needs a scorer slot)."""
     from matfarm.actors.pool import LocalRenderPool, RayRenderPool
     from matfarm.actors.scorer import LocalScorer, RayScorer
     from matfarm.cluster.resources import worker_plan
@@ -151,7 +152,8 @@ def _farm(args: argparse.Namespace, settings: Any) -> tuple[Any, Any]:
                     gpus=torch.cuda.is_available()), None
     from matfarm.cluster.connect import ClusterSettings, connect, disconnect
 
-    info = connect(ClusterSettings(address=env.ray_address, render_slots=workers))
+    info = connect(ClusterSettings(address=env.ray_address, render_slots=workers,
+                                   scorer_slots=jobs + 1))
     from matfarm.actors.sampler import SamplerPool
 
     replicas = args.sampler_replicas or env.sampler_replicas
