@@ -24,9 +24,17 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 
+from matfarm.api.batches import (
+    BatchLimits,
+    check_files,
+    output_file,
+    output_names,
+    write_archive,
+)
 from matfarm.api.runner import DOWNLOADS, artifact_names
 from matfarm.api.uploads import UploadLimits, check_image
 from matfarm.errors import InputError, MatfarmError
+from matfarm.jobs.batches import KINDS, batch_spec, job_specs, with_job_specs
 from matfarm.jobs.keys import PRIORITIES
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.store import RENDER_BUCKETS, STATES, TERMINAL, JobRecord, JobStore
@@ -41,6 +49,7 @@ class ApiSettings:
     """How the API checks what it is given."""
 
     limits: UploadLimits = UploadLimits()
+    batch_limits: BatchLimits = BatchLimits()
     models_dir: str | None = None
     """Folder whose subfolders are the models jobs may name (``model`` is a name, not a
     path)."""
@@ -65,7 +74,10 @@ def _view(rec: JobRecord, store: JobStore) -> dict[str, Any]:
     out = msgspec.to_builtins(rec)
     out.pop("image", None)
     folder = store.folder(rec.id)
-    out["artifacts"] = artifact_names(folder) if folder.is_dir() else []
+    if rec.kind == "run":
+        out["artifacts"] = artifact_names(folder) if folder.is_dir() else []
+    else:
+        out["outputs"] = output_names(folder / "output", BatchLimits().max_outputs_listed)
     return out
 
 
@@ -109,6 +121,28 @@ class Context:
         except InputError as err:
             raise ApiError(422, "invalid_spec", str(err)) from err
         return spec, given.priority
+
+    def batch_spec_from(self, kind: str, text: str | None) -> Any:
+        """A checked batch spec (models resolved to the server's folders) from the form."""
+        if kind not in KINDS:
+            raise ApiError(422, "invalid_spec", f"kind must be one of {', '.join(KINDS)}")
+        raw = (text or "{}").encode()
+        if len(raw) > MAX_SPEC_BYTES * 4:
+            raise ApiError(413, "too_large", "the spec is too large")
+        try:
+            given = msgspec.json.decode(raw)
+        except msgspec.DecodeError as err:
+            raise ApiError(400, "invalid_spec", f"spec is not JSON: {err}") from err
+        if not isinstance(given, dict):
+            raise ApiError(422, "invalid_spec", "spec must be a JSON object")
+        try:
+            spec = batch_spec(kind, given)
+        except InputError as err:
+            raise ApiError(422, "invalid_spec", str(err)) from err
+        specs = [msgspec.structs.replace(s, model=self.model_path(s.model),
+                                         adapter=self.model_path(s.adapter))
+                 if s.sampler != "library" else s for s in job_specs(kind, spec)]
+        return with_job_specs(kind, spec, specs)
 
     def model_path(self, name: str | None) -> str | None:
         """The server's folder for a model name (never a path from the request)."""
@@ -249,6 +283,96 @@ def artifact(job_id: str, name: str, c: Context = Depends(ctx),
     if folder not in path.parents or not path.is_file():
         raise ApiError(404, "not_found", f"no artifact {name!r} (yet)")
     return FileResponse(path, filename=path.name)
+
+
+@router.post("/v1/batches", status_code=201, summary="Submit a batch (eval, library, augment)")
+async def create_batch(kind: str = Form(...), files: list[UploadFile] = File(...),
+                       spec: str | None = Form(default=None),
+                       priority: str = Form(default="normal"),
+                       idempotency_key: str | None = Header(default=None),
+                       c: Context = Depends(ctx),
+                       who: tuple[str, str] = Depends(caller)) -> Any:
+    batch = c.batch_spec_from(kind, spec)
+    if priority not in PRIORITIES:
+        raise ApiError(422, "invalid", f"priority must be one of {', '.join(PRIORITIES)}")
+    if idempotency_key is not None and len(idempotency_key) > 200:
+        raise ApiError(400, "invalid", "Idempotency-Key is longer than 200 characters")
+    limits = c.settings.batch_limits
+    if len(files) > limits.max_files:
+        raise ApiError(413, "too_large", f"at most {limits.max_files} files per batch")
+    uploaded, total = [], 0
+    for f in files:
+        data = await f.read(limits.max_total_bytes - total + 1)
+        total += len(data)
+        if total > limits.max_total_bytes:
+            raise ApiError(413, "too_large", f"the files are larger than"
+                           f" {limits.max_total_bytes} bytes together")
+        uploaded.append((f.filename, data))
+    try:
+        checked = await asyncio.to_thread(check_files, kind, uploaded, c.settings.limits,
+                                          limits)
+    except InputError as err:
+        raise ApiError(400, "invalid_input", str(err)) from err
+    rec, created = await asyncio.to_thread(
+        c.store.create_batch, who[0], kind, msgspec.to_builtins(batch), priority, checked,
+        idempotency_key)
+    return JSONResponse(_view(rec, c.store), status_code=201 if created else 200)
+
+
+@router.get("/v1/batches", summary="List your batches")
+def list_batches(limit: int = 50, cursor: float | None = None, c: Context = Depends(ctx),
+                 who: tuple[str, str] = Depends(caller)) -> Any:
+    if not 1 <= limit <= 500:
+        raise ApiError(422, "invalid", "limit must be 1..500")
+    recs, nxt = c.store.list(who[0], None, limit, cursor)
+    return {"batches": [_view(r, c.store) for r in recs if r.kind != "run"],
+            "next_cursor": nxt}
+
+
+def _own_batch(c: Context, batch_id: str, who: tuple[str, str]) -> JobRecord:
+    rec = c.own(batch_id, who)
+    if rec.kind == "run":
+        raise ApiError(404, "not_found", f"no batch {batch_id}")
+    return rec
+
+
+@router.get("/v1/batches/{batch_id}", summary="One batch")
+def get_batch(batch_id: str, c: Context = Depends(ctx),
+              who: tuple[str, str] = Depends(caller)) -> Any:
+    return _view(_own_batch(c, batch_id, who), c.store)
+
+
+@router.post("/v1/batches/{batch_id}/cancel", summary="Cancel a batch")
+def cancel_batch(batch_id: str, c: Context = Depends(ctx),
+                 who: tuple[str, str] = Depends(caller)) -> Any:
+    rec = _own_batch(c, batch_id, who)
+    if rec.state not in TERMINAL:
+        rec = c.store.request_cancel(batch_id)
+    return _view(rec, c.store)
+
+
+@router.get("/v1/batches/{batch_id}/files/{name:path}", summary="Download one output file")
+def batch_file(batch_id: str, name: str, c: Context = Depends(ctx),
+               who: tuple[str, str] = Depends(caller)) -> Any:
+    _own_batch(c, batch_id, who)
+    path = output_file(c.store.folder(batch_id) / "output", name)
+    if path is None:
+        raise ApiError(404, "not_found", f"no output {name!r} (yet)")
+    return FileResponse(path, filename=path.name)
+
+
+@router.get("/v1/batches/{batch_id}/archive", summary="Download every output as a zip")
+async def batch_archive(batch_id: str, c: Context = Depends(ctx),
+                        who: tuple[str, str] = Depends(caller)) -> Any:
+    from starlette.background import BackgroundTask
+
+    _own_batch(c, batch_id, who)
+    folder = c.store.folder(batch_id)
+    target = folder / f".archive-{time.time_ns()}.zip"
+    await asyncio.to_thread(write_archive, folder / "output", target)
+    return FileResponse(target, filename=f"matfarm-{batch_id}.zip",
+                        media_type="application/zip",
+                        background=BackgroundTask(target.unlink, missing_ok=True))
 
 
 @router.get("/v1/me", summary="Who the token belongs to")

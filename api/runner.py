@@ -28,6 +28,7 @@ from typing import Any
 import msgspec
 
 from matfarm.errors import MatfarmError
+from matfarm.jobs.batches import KINDS, batch_spec, failed_items, run_batch
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import run_job
@@ -35,6 +36,7 @@ from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
 
 log = logging.getLogger(__name__)
 SAMPLING_KEYS = ("tried", "valid", "n", "k", "k_target", "n_max")
+BATCH_KEYS = ("total", "done", "failed", "resumed")
 TICK_S = 0.5
 TOUCH_S = 5.0
 SWEEP_S = 600.0
@@ -131,10 +133,7 @@ class Runner:
         if resumed:
             store.event(job_id, "resume", {"runner": self.id, "renders_kept": kept.kept()})
         try:
-            spec = msgspec.convert(rec.spec, JobSpec)
-            result = await run_job(folder / rec.image, spec, self.make_farm(kept), folder,
-                                   lambda stage, info: self._progress(job_id, kept, stage,
-                                                                      info))
+            summary, why, sampler_s = await self._execute(rec, view, kept, folder)
         except asyncio.CancelledError:
             view.close()
             if self.stopping:
@@ -151,12 +150,10 @@ class Runner:
             store.update(job_id, lambda r: _end(r, "failed", why))
         else:
             view.close()
-            summary = _summary(result)
             self.finished += 1
 
             def done(r: JobRecord) -> None:
-                _end(r, "done" if result.best is not None else "failed",
-                     None if result.best is not None else "no candidate was valid")
+                _end(r, "failed" if why else "done", why)
                 r.summary = summary
                 if job_id in self.active:
                     r.progress = {**r.progress, **{k: v for k, v in
@@ -164,8 +161,28 @@ class Runner:
                                                    if not k.startswith("_")}}
             store.update(job_id, done)
             store.count("renders_reused", kept.reused)
-            store.count("sampler_seconds", result.timings.get("sampling_sampler", 0.0))
+            store.count("sampler_seconds", sampler_s)
         store.ack(priority, entry)
+
+    async def _execute(self, rec: JobRecord, view: Any, kept: KeptRenders,
+                       folder: Path) -> tuple[dict[str, Any], str | None, float]:
+        """Run a job or a batch: (summary, why it failed or None, sampler seconds)."""
+        def progress(stage: str, info: dict[str, Any]) -> None:
+            self._progress(rec.id, kept, stage, info)
+
+        if rec.kind == "run":
+            spec = msgspec.convert(rec.spec, JobSpec)
+            result = await run_job(folder / rec.image, spec, self.make_farm(kept), folder,
+                                   progress)
+            why = None if result.best is not None else "no candidate was valid"
+            return _summary(result), why, result.timings.get("sampling_sampler", 0.0)
+        # A batch resumes item by item from its own ledger; its renders are not kept here.
+        spec = batch_spec(rec.kind, rec.spec)
+        summary = await run_batch(rec.kind, spec, folder / rec.image, self.make_farm(view),
+                                  folder / "output", progress)
+        failed, total = failed_items(summary)
+        why = f"every item failed ({failed})" if total and failed >= total else None
+        return _jsonable(summary), why, 0.0
 
     def _progress(self, job_id: str, kept: KeptRenders, stage: str, info: dict) -> None:
         store = self.store
@@ -180,6 +197,8 @@ class Runner:
         elif stage == "sampling":
             brief = {k: info[k] for k in SAMPLING_KEYS}
             store.count("candidates")
+        elif stage in KINDS:
+            brief = {f"items_{k}": info[k] for k in BATCH_KEYS if k in info}
         act.progress.update(brief, stage=stage)
         now = time.monotonic()
         if now - act.written > 0.5 or stage != act.progress.get("_last"):
@@ -244,6 +263,11 @@ def _summary(result: Any) -> dict[str, Any]:
         out.update(selected_loss=best.selected_loss, best_loss=best.loss,
                    improvement=best.improvement, origin=best.origin)
     return out
+
+
+def _jsonable(value: Any) -> Any:
+    """``value`` as plain JSON types (a batch summary may hold tuples or paths)."""
+    return msgspec.json.decode(msgspec.json.encode(value, enc_hook=str))
 
 
 def artifact_names(folder: Path) -> list[str]:
