@@ -50,6 +50,9 @@ def export_blend(bpy: Any, material: Any, out_path: Path, asset: Any = None,
             data.tags.new(tag, skip_if_exists=True)
         if asset.catalog_id:
             data.catalog_id = asset.catalog_id
+        for field in ("author", "license", "copyright"):
+            if getattr(asset, field, ""):
+                setattr(data, field, getattr(asset, field))
         if preview_jpeg is not None:
             set_preview_from_jpeg(bpy, material, preview_jpeg)
     bpy.data.libraries.write(str(out_path), blocks, fake_user=True, compress=True)

@@ -35,6 +35,12 @@ class AssetInfo(msgspec.Struct, frozen=True, kw_only=True):
     """Asset tags."""
     catalog_id: str | None = None
     """UUID of the asset catalog the asset belongs to."""
+    author: str = ""
+    """Asset author (empty: not set)."""
+    license: str = ""
+    """Asset license, e.g. ``CC-BY-4.0`` (empty: not set)."""
+    copyright: str = ""
+    """Asset copyright notice (empty: not set)."""
 
 
 class RenderRequest(msgspec.Struct, frozen=True, kw_only=True, tag=True):
