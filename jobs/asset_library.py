@@ -297,7 +297,7 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
         await _prime_library(share, farm)
     works = [(p.item.id, _work(ctx, p)) for p in planned]
     outcome = await run_items(works, ledger, parallel or max(1, 2 * farm.pool.size), progress,
-                              retry_failed, stage="build")
+                              retry_failed, stage="library")
     summary = finish(out, ledger, spec)
     return {**summary, "items": outcome.total, "done": outcome.done, "failed": outcome.failed,
             "resumed": outcome.resumed}

@@ -84,6 +84,25 @@ def test_an_augment_batch_end_to_end(service):
     assert line["conversations"][0]["value"].startswith("<image>\n")
 
 
+def test_a_library_batch_end_to_end(service):
+    token = service.token(name="lib")
+    files = [("bricks/red.py", PROGRAM.read_bytes(), "text/x-python")]
+    resp = _post(service, token, "library", files,
+                 {"variants": 1, "tags": ["walls"], "license": "CC0-1.0",
+                  "job": {**QUICK, "sampler": "library"}})
+    assert resp.status_code == 201, resp.text
+    done = service.wait(token, resp.json()["id"], timeout=600)
+    assert done["state"] == "done", (done, service.logs())
+    assert done["progress"]["stage"] == "library" and done["progress"]["items_done"] == 1
+    outputs = set(done["outputs"])
+    assert {"index.json", "contact.html", "blender_assets.cats.txt"} <= outputs
+    index = json.loads(_get(service, token, f"/v1/batches/{done['id']}/files/index.json").text)
+    assets = index["assets"] if isinstance(index, dict) else index
+    assert len(assets) == 2  # the program and its variant
+    assert all(a["file"] in outputs for a in assets)
+    assert all(a["catalog"] == "bricks" for a in assets)
+
+
 @pytest.mark.parametrize("kind, files, spec, status, message", [
     ("bake", [("a.py", b"x", "text/plain")], None, 422, "kind must be one of"),
     ("augment", [("../a.py", b"x", "text/plain")], None, 400, "relative path"),
