@@ -14,7 +14,6 @@ See docs/augment.md.
 from __future__ import annotations
 
 import argparse
-import asyncio
 import sys
 from pathlib import Path
 from typing import Any
@@ -68,22 +67,13 @@ def run(args: argparse.Namespace) -> int:
     except MatfarmError as err:
         sys.stderr.write(f"matfarm augment: {err}\n")
         return 2
-    farm, stop = batchcli.open_farm(args, spec.preset)
-    bar = batchcli.BatchBar("augment")
-    try:
-        summary = asyncio.run(augment(args.programs, spec, farm, args.out, progress=bar,
-                                      retry_failed=args.retry_failed,
-                                      parallel=batchcli.parallel_of(args, farm),
-                                      counter=counter))
-    except MatfarmError as err:
-        bar.end()
-        sys.stderr.write(f"matfarm augment: {err}\n")
+    summary = batchcli.run_on_farm(
+        "augment", args, spec.preset,
+        lambda farm, bar, parallel: augment(args.programs, spec, farm, args.out, progress=bar,
+                                            retry_failed=args.retry_failed,
+                                            parallel=parallel, counter=counter))
+    if summary is None:
         return 2
-    finally:
-        farm.pool.close()
-        if stop is not None:
-            stop()
-    bar.end()
     sys.stdout.write(table(summary, args.out))
     return 0 if summary["failed"] == 0 else 1
 

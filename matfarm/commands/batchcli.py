@@ -5,10 +5,12 @@ farm itself and a batch progress bar."""
 from __future__ import annotations
 
 import argparse
+import asyncio
 import sys
-import time
+from collections.abc import Awaitable, Callable
 from typing import Any
 
+from matfarm.commands.run import Bars
 from matfarm.errors import MatfarmError
 
 
@@ -56,40 +58,44 @@ def parallel_of(args: argparse.Namespace, farm: Any = None) -> int:
     return max(1, 2 * workers)
 
 
-class BatchBar:
+class BatchBar(Bars):
     """One progress line for a batch on stderr (items done / failed / total)."""
 
     def __init__(self, command: str, stream: Any = sys.stderr) -> None:
-        self.command, self.stream = command, stream
-        self.tty = getattr(stream, "isatty", lambda: False)()
-        self.last = ""
-        self.shown = 0.0
+        super().__init__(stream)
+        self.command = command
 
     def __call__(self, stage: str, info: dict[str, Any]) -> None:
         """Progress callback for :func:`matfarm.jobs.batch.run_items`."""
         if "total" not in info:
             return
         total, done, failed = info["total"], info["done"], info["failed"]
-        fill = int(24 * (done + failed) / total) if total else 24
         label = self.command if stage == self.command else f"{self.command} {stage}"
-        line = (f"{label} [{'#' * fill}{'.' * (24 - fill)}] {done + failed}/"
+        line = (f"{label} [{self._bar(done + failed, total)}] {done + failed}/"
                 f"{total} items, {failed} failed")
         if info.get("resumed"):
             line += f", {info['resumed']} from before"
         if info.get("state") == "failed":
             self.stream.write(("\n" if self.tty else "") +
                               f"{self.command}: {info['item']} failed: {info['error']}\n")
-        now = time.monotonic()
-        if self.tty:
-            self.stream.write("\r" + line.ljust(len(self.last)))
-        elif line != self.last and (now - self.shown > 2 or info.get("state") != "start"):
-            self.stream.write(line + "\n")
-            self.shown = now
-        self.stream.flush()
-        self.last = line
+        self.show(line, line != self.last and info.get("state") != "start", 2.0)
 
-    def end(self) -> None:
-        """Finish the current line."""
-        if self.tty and self.last:
-            self.stream.write("\n")
-            self.last = ""
+
+def run_on_farm(command: str, args: argparse.Namespace, preset: str,
+                start: Callable[[Any, BatchBar, int], Awaitable[dict[str, Any]]]
+                ) -> dict[str, Any] | None:
+    """Open the farm, run ``start(farm, bar, parallel)`` to its end and close the farm; the
+    summary, or None after writing ``matfarm COMMAND: error`` (bad input found late)."""
+    farm, stop = open_farm(args, preset)
+    bar = BatchBar(command)
+    try:
+        return asyncio.run(start(farm, bar, parallel_of(args, farm)))
+    except MatfarmError as err:
+        bar.end()
+        sys.stderr.write(f"matfarm {command}: {err}\n")
+        return None
+    finally:
+        bar.end()
+        farm.pool.close()
+        if stop is not None:
+            stop()

@@ -19,18 +19,11 @@ Running the same command again on the same DIR resumes: finished runs are not re
 from __future__ import annotations
 
 import argparse
-import asyncio
 import sys
 from pathlib import Path
 from typing import Any
 
-from matfarm.commands.batchcli import (
-    BatchBar,
-    add_farm_options,
-    check_farm_options,
-    open_farm,
-    parallel_of,
-)
+from matfarm.commands.batchcli import add_farm_options, check_farm_options, run_on_farm
 from matfarm.errors import MatfarmError
 from matfarm.samplers.registry import SAMPLERS
 
@@ -85,20 +78,12 @@ def run(args: argparse.Namespace) -> int:
     except MatfarmError as err:
         sys.stderr.write(f"matfarm eval: {err}\n")
         return 2
-    farm, stop = open_farm(args, spec.configs[0].spec.preset)
-    bar = BatchBar("eval")
-    try:
-        summary = asyncio.run(evaluate(args.dataset, spec, farm, args.out, bar,
-                                       parallel_of(args, farm), args.retry_failed))
-    except MatfarmError as err:
-        bar.end()
-        sys.stderr.write(f"matfarm eval: {err}\n")
+    summary = run_on_farm("eval", args, spec.configs[0].spec.preset,
+                          lambda farm, bar, parallel: evaluate(
+                              args.dataset, spec, farm, args.out, bar, parallel,
+                              args.retry_failed))
+    if summary is None:
         return 2
-    finally:
-        farm.pool.close()
-        if stop is not None:
-            stop()
-    bar.end()
     sys.stdout.write((args.out / "report.md").read_text(encoding="utf-8"))
     sys.stdout.write(f"\nreport: {args.out / 'report.md'}, {args.out / 'report.html'},"
                      f" {args.out / 'metrics.csv'}\n")

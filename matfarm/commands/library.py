@@ -20,7 +20,6 @@ not read or an asset has no valid preview), 2 bad arguments.
 from __future__ import annotations
 
 import argparse
-import asyncio
 import json
 import sys
 from pathlib import Path
@@ -105,20 +104,13 @@ def _build(args: argparse.Namespace) -> int:
         check_batch_folder(args.out / META, "library", msgspec.to_builtins(spec))
     except MatfarmError as err:
         return _fail(str(err))
-    farm, stop = batchcli.open_farm(args, spec.job.preset)
-    bar = batchcli.BatchBar("library")
-    try:
-        summary = asyncio.run(build_library(
-            args.inputs, spec, farm, args.out, bar, retry_failed=args.retry_failed,
-            parallel=batchcli.parallel_of(args, farm)))
-    except MatfarmError as err:
-        bar.end()
-        return _fail(str(err))
-    finally:
-        farm.pool.close()
-        if stop is not None:
-            stop()
-    bar.end()
+    summary = batchcli.run_on_farm(
+        "library", args, spec.job.preset,
+        lambda farm, bar, parallel: build_library(args.inputs, spec, farm, args.out, bar,
+                                                  retry_failed=args.retry_failed,
+                                                  parallel=parallel))
+    if summary is None:
+        return 2
     sys.stdout.write(_summary(summary))
     return 1 if summary["failures"] else 0
 

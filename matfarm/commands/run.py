@@ -96,10 +96,15 @@ class Bars:
             line = (f"mcmc     [{self._bar(info['done'], info['total'])}] {info['done']}/"
                     f"{info['total']} proposals, loss {info['start_loss']:.4g} ->"
                     f" {info['best_loss']:.4g}")
+        self.show(line, line.split("[")[0] != self.last.split("[")[0], 5.0)
+
+    def show(self, line: str, new: bool, every_s: float) -> None:
+        """Draw ``line``: in place on a terminal; else as a new line when ``new`` or at most
+        every ``every_s`` seconds."""
         now = time.monotonic()
         if self.tty:
             self.stream.write("\r" + line.ljust(len(self.last)))
-        elif line.split("[")[0] != self.last.split("[")[0] or now - self.shown > 5:
+        elif new or now - self.shown > every_s:
             self.stream.write(line + "\n")
             self.shown = now
         self.stream.flush()
@@ -109,6 +114,7 @@ class Bars:
         """Finish the current line."""
         if self.tty and self.last:
             self.stream.write("\n")
+            self.last = ""
 
 
 def _summary(result: Any, out: Path) -> str:
