@@ -4,14 +4,17 @@
 The contract is docs/api.md; OpenAPI is served at ``/openapi.json``. Every route but
 ``/healthz``, ``/readyz`` and the static UI needs a bearer token; users see only their own
 jobs (another user's job is a 404, as a missing one is), ``/v1/cluster*`` and ``/metrics``
-need the operator role. Uploads are checked (size, format, pixel count, integrity) and specs
-validated before anything is stored, so bad input gets a 4xx and queues nothing.
+need the operator role. A client address that presents too many unknown tokens gets 429 on
+every authenticated route until its window ends. Uploads are checked (size, format, pixel
+count, integrity) and specs validated before anything is stored, so bad input gets a 4xx and
+queues nothing.
 """
 
 from __future__ import annotations
 
 import asyncio
 import json
+import math
 import re
 import time
 from dataclasses import dataclass
@@ -22,7 +25,9 @@ import msgspec
 from fastapi import APIRouter, Depends, FastAPI, File, Form, Header, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from fastapi.staticfiles import StaticFiles
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from matfarm.api.batches import (
     BatchLimits,
@@ -54,20 +59,67 @@ class ApiSettings:
     """Folder whose subfolders are the models jobs may name (``model`` is a name, not a
     path)."""
     runner_stale_s: float = 15.0
+    auth_failures: int = 20
+    """Unknown tokens one client address may present per window before it gets 429 on every
+    authenticated route until the window ends (0: no limit)."""
+    auth_window_s: int = 60
+    """That window (seconds), opened by the address's first unknown token."""
 
 
 class ApiError(Exception):
     """An error with its HTTP status and code, sent as JSON."""
 
-    def __init__(self, status: int, code: str, message: str) -> None:
+    def __init__(self, status: int, code: str, message: str,
+                 headers: dict[str, str] | None = None) -> None:
         super().__init__(message)
         self.status, self.code, self.message = status, code, message
+        self.headers = headers
 
 
 class SpecIn(JobSpec, frozen=True, kw_only=True, forbid_unknown_fields=True):
     """A job spec as the API takes it (JobSpec plus the queue priority)."""
 
     priority: str = "normal"
+
+
+def _decode(raw: bytes, kind: Any) -> Any:
+    """JSON of ``kind``; nesting too deep for the decoder is a DecodeError like bad JSON."""
+    try:
+        return msgspec.json.decode(raw, type=kind)
+    except RecursionError as err:
+        raise msgspec.DecodeError("nested too deeply") from err
+
+
+def _unknown_field(raw: Any, value: Any, where: str = "") -> str | None:
+    """The first field of ``raw`` (decoded JSON) that ``value`` (the struct it was converted
+    to) has no place for, as a dotted path; None when every field has one."""
+    pairs: list[tuple[str, Any, Any]] = []
+    if isinstance(value, msgspec.Struct) and isinstance(raw, dict):
+        for key, sub in raw.items():
+            if key not in value.__struct_fields__:
+                return f"{where}{key}"
+            pairs.append((f"{where}{key}.", sub, getattr(value, key)))
+    elif isinstance(value, list | tuple) and isinstance(raw, list):
+        pairs = [(f"{where}{i}.", r, v) for i, (r, v) in enumerate(zip(raw, value, strict=False))]
+    for path, sub_raw, sub_value in pairs:
+        found = _unknown_field(sub_raw, sub_value, path)
+        if found is not None:
+            return found
+    return None
+
+
+def _check_seed(spec: Any) -> None:
+    """A spec's seed is one numpy and torch take (0 .. 2**63 - 1): a 422 otherwise."""
+    seed = getattr(spec, "seed", 0)
+    if isinstance(seed, int) and not 0 <= seed < 2**63:
+        raise ApiError(422, "invalid_spec", "seed must be 0 .. 2**63 - 1")
+
+
+def _cursor(cursor: float | None) -> float | None:
+    """A page cursor (a creation time): finite, or a 422."""
+    if cursor is not None and not math.isfinite(cursor):
+        raise ApiError(422, "invalid", "cursor must be a finite number (a next_cursor)")
+    return cursor
 
 
 def _view(rec: JobRecord, store: JobStore) -> dict[str, Any]:
@@ -104,7 +156,7 @@ class Context:
         if len(raw) > MAX_SPEC_BYTES:
             raise ApiError(413, "too_large", "the spec is too large")
         try:
-            given = msgspec.json.decode(raw, type=SpecIn)
+            given = _decode(raw, SpecIn)
         except msgspec.ValidationError as err:
             raise ApiError(422, "invalid_spec", f"spec: {err}") from err
         except msgspec.DecodeError as err:
@@ -120,6 +172,7 @@ class Context:
             spec.check()
         except InputError as err:
             raise ApiError(422, "invalid_spec", str(err)) from err
+        _check_seed(spec)
         return spec, given.priority
 
     def batch_spec_from(self, kind: str, text: str | None) -> Any:
@@ -130,7 +183,7 @@ class Context:
         if len(raw) > MAX_SPEC_BYTES * 4:
             raise ApiError(413, "too_large", "the spec is too large")
         try:
-            given = msgspec.json.decode(raw)
+            given = _decode(raw, Any)
         except msgspec.DecodeError as err:
             raise ApiError(400, "invalid_spec", f"spec is not JSON: {err}") from err
         if not isinstance(given, dict):
@@ -139,6 +192,11 @@ class Context:
             spec = batch_spec(kind, given)
         except InputError as err:
             raise ApiError(422, "invalid_spec", str(err)) from err
+        unknown = _unknown_field(given, spec)
+        if unknown is not None:
+            raise ApiError(422, "invalid_spec", f"{kind} spec: unknown field {unknown!r}")
+        for s in (spec, *job_specs(kind, spec)):
+            _check_seed(s)
         specs = [msgspec.structs.replace(s, model=self.model_path(s.model),
                                          adapter=self.model_path(s.adapter))
                  if s.sampler != "library" else s for s in job_specs(kind, spec)]
@@ -187,7 +245,15 @@ class Context:
                 yield ": keep-alive\n\n"
 
 
-router = APIRouter()
+ERROR_SCHEMA = {"type": "object", "required": ["error"], "properties": {"error": {
+    "type": "object", "required": ["code", "message"],
+    "properties": {"code": {"type": "string"}, "message": {"type": "string"}}}}}
+"""Every 4xx/5xx body (docs/api.md), as OpenAPI declares it."""
+router = APIRouter(responses={
+    "4XX": {"description": "Refused; the body says why",
+            "content": {"application/json": {"schema": ERROR_SCHEMA}}},
+    "5XX": {"description": "Failed or not ready",
+            "content": {"application/json": {"schema": ERROR_SCHEMA}}}})
 
 
 def ctx(request: Request) -> Context:
@@ -195,15 +261,30 @@ def ctx(request: Request) -> Context:
     return request.app.state.ctx
 
 
-def caller(request: Request, authorization: str | None = Header(default=None)
+BEARER = HTTPBearer(auto_error=False, scheme_name="token",
+                    description="An API token (`matfarm token create`)")
+
+
+def caller(request: Request,
+           credentials: HTTPAuthorizationCredentials | None = Depends(BEARER)
            ) -> tuple[str, str]:
-    """(owner, role) of the bearer token; 401 without a valid one."""
-    if not authorization or not authorization.startswith("Bearer "):
+    """(owner, role) of the bearer token; 401 without a valid one, 429 while the client's
+    address has presented too many unknown tokens (valid ones included)."""
+    c = ctx(request)
+    client = request.client.host if request.client else "unknown"
+    wait = c.store.auth_blocked(client, c.settings.auth_failures)
+    if wait is not None:
+        raise ApiError(429, "rate_limited", "too many unknown API tokens from this address;"
+                       f" try again in {wait} s", headers={"Retry-After": str(wait)})
+    if credentials is None:
         raise ApiError(401, "unauthorized", "an API token is needed (Authorization:"
-                       " Bearer <token>)")
-    found = ctx(request).store.lookup_token(authorization[len("Bearer "):].strip())
+                       " Bearer <token>)", headers={"WWW-Authenticate": "Bearer"})
+    found = c.store.lookup_token(credentials.credentials.strip())
     if found is None:
-        raise ApiError(401, "unauthorized", "unknown API token")
+        if c.settings.auth_failures > 0:
+            c.store.auth_failure(client, c.settings.auth_window_s)
+        raise ApiError(401, "unauthorized", "unknown API token",
+                       headers={"WWW-Authenticate": "Bearer"})
     return found
 
 
@@ -241,7 +322,7 @@ def list_jobs(state: str | None = None, limit: int = 50, cursor: float | None = 
     if state is not None and state not in STATES:
         raise ApiError(422, "invalid", f"state must be one of {', '.join(STATES)}")
     owner = None if (all and who[1] == "operator") else who[0]
-    recs, nxt = c.store.list(owner, state, limit, cursor)
+    recs, nxt = c.store.list(owner, state, limit, _cursor(cursor))
     return {"jobs": [_view(r, c.store) for r in recs], "next_cursor": nxt}
 
 
@@ -266,7 +347,8 @@ def job_events(job_id: str, after: str | None = None,
                who: tuple[str, str] = Depends(caller)) -> Any:
     c.own(job_id, who)
     start = last_event_id or after or "0"
-    if not re.fullmatch(r"\d+(-\d+)?", start):
+    if not re.fullmatch(r"[0-9]{1,19}(-[0-9]{1,19})?", start) or \
+            max(int(p) for p in start.split("-")) >= 2**64:
         raise ApiError(422, "invalid", "after / Last-Event-ID must be an event id")
     return StreamingResponse(c.events(job_id, start), media_type="text/event-stream",
                              headers={"Cache-Control": "no-cache"})
@@ -324,7 +406,7 @@ def list_batches(limit: int = 50, cursor: float | None = None, c: Context = Depe
                  who: tuple[str, str] = Depends(caller)) -> Any:
     if not 1 <= limit <= 500:
         raise ApiError(422, "invalid", "limit must be 1..500")
-    recs, nxt = c.store.list(who[0], None, limit, cursor)
+    recs, nxt = c.store.list(who[0], None, limit, _cursor(cursor))
     return {"batches": [_view(r, c.store) for r in recs if r.kind != "run"],
             "next_cursor": nxt}
 
@@ -355,7 +437,8 @@ def cancel_batch(batch_id: str, c: Context = Depends(ctx),
 def batch_file(batch_id: str, name: str, c: Context = Depends(ctx),
                who: tuple[str, str] = Depends(caller)) -> Any:
     _own_batch(c, batch_id, who)
-    path = output_file(c.store.folder(batch_id) / "output", name)
+    path = None if "\x00" in name or "\\" in name else output_file(
+        c.store.folder(batch_id) / "output", name)
     if path is None:
         raise ApiError(404, "not_found", f"no output {name!r} (yet)")
     return FileResponse(path, filename=path.name)
@@ -398,6 +481,57 @@ async def resize(request: Request, c: Context = Depends(ctx),
     return {"desired_workers": workers}
 
 
+class AutoscaleIn(msgspec.Struct, kw_only=True, forbid_unknown_fields=True):
+    """``PUT /v1/cluster/autoscale``: a pool's bounds (and, optionally, its pace)."""
+
+    pool: str = "render"
+    min: int
+    max: int
+    enabled: bool = True
+    up_cooldown_s: float | None = None
+    down_cooldown_s: float | None = None
+    idle_s: float | None = None
+    target_wait_s: float | None = None
+
+
+def _autoscale_view(pool: str, cfg: Any) -> dict[str, Any]:
+    from dataclasses import asdict
+
+    out = asdict(cfg)
+    return {"pool": pool, "min": out.pop("min_workers"), "max": out.pop("max_workers"), **out}
+
+
+@router.get("/v1/cluster/autoscale", summary="A pool's autoscaling bounds (operators)")
+def get_autoscale(pool: str = "render", c: Context = Depends(ctx),
+                  who: tuple[str, str] = Depends(operator)) -> Any:
+    from matfarm.cluster.autoscale import POOLS, AutoscaleConfig
+
+    if pool not in POOLS:
+        raise ApiError(404, "not_found", f"no pool {pool!r} (pools: {', '.join(POOLS)})")
+    return _autoscale_view(pool, c.store.autoscale(pool) or AutoscaleConfig())
+
+
+@router.put("/v1/cluster/autoscale", summary="Set a pool's autoscaling bounds (operators)")
+async def put_autoscale(request: Request, c: Context = Depends(ctx),
+                        who: tuple[str, str] = Depends(operator)) -> Any:
+    from matfarm.cluster.autoscale import AutoscaleConfig
+
+    try:
+        given = msgspec.json.decode(await request.body(), type=AutoscaleIn)
+    except (msgspec.DecodeError, msgspec.ValidationError) as err:
+        raise ApiError(422, "invalid", f'expected {{"pool", "min", "max", "enabled"}}: {err}'
+                       ) from err
+    pace = {f: getattr(given, f) for f in ("up_cooldown_s", "down_cooldown_s", "idle_s",
+                                           "target_wait_s") if getattr(given, f) is not None}
+    cfg = AutoscaleConfig(min_workers=given.min, max_workers=given.max, enabled=given.enabled,
+                          **pace)
+    try:
+        c.store.set_autoscale(given.pool, cfg)
+    except InputError as err:
+        raise ApiError(422, "invalid", str(err)) from err
+    return _autoscale_view(given.pool, cfg)
+
+
 @router.get("/healthz", include_in_schema=False)
 def healthz() -> Any:
     return {"ok": True}
@@ -426,8 +560,10 @@ def index() -> Any:
     return FileResponse(STATIC / "index.html")
 
 
-def _json_error(status: int, code: str, message: str) -> Any:
-    return JSONResponse({"error": {"code": code, "message": message}}, status_code=status)
+def _json_error(status: int, code: str, message: str,
+                headers: dict[str, str] | None = None) -> Any:
+    return JSONResponse({"error": {"code": code, "message": message}}, status_code=status,
+                        headers=headers)
 
 
 def create_app(store: JobStore, settings: ApiSettings | None = None) -> Any:
@@ -435,12 +571,21 @@ def create_app(store: JobStore, settings: ApiSettings | None = None) -> Any:
     app = FastAPI(title="matfarm", version="1", openapi_url="/openapi.json",
                   description="Photo to editable Blender material, on a render farm.")
     app.state.ctx = Context(store, settings or ApiSettings())
-    app.add_exception_handler(ApiError, lambda r, e: _json_error(e.status, e.code, e.message))
+    app.add_exception_handler(ApiError, lambda r, e: _json_error(e.status, e.code, e.message,
+                                                                 e.headers))
     app.add_exception_handler(MatfarmError, lambda r, e: _json_error(400, "invalid", str(e)))
     app.add_exception_handler(RequestValidationError, _validation_error)
+    app.add_exception_handler(StarletteHTTPException, _http_error)
     app.include_router(router)
     app.mount("/ui", StaticFiles(directory=str(STATIC)), name="ui")
     return app
+
+
+def _http_error(request: Request, err: StarletteHTTPException) -> Any:
+    """Starlette's own refusals (no such route, wrong method, a malformed multipart body) in
+    the API's error format."""
+    code = {404: "not_found", 405: "method_not_allowed"}.get(err.status_code, "invalid")
+    return _json_error(err.status_code, code, str(err.detail), getattr(err, "headers", None))
 
 
 def _validation_error(request: Request, err: RequestValidationError) -> Any:

@@ -14,6 +14,7 @@ acknowledged, so a runner that is killed leaves its jobs to be resumed, never lo
 from __future__ import annotations
 
 import asyncio
+import collections
 import logging
 import os
 import shutil
@@ -27,6 +28,14 @@ from typing import Any
 
 import msgspec
 
+from matfarm.cluster.autoscale import (
+    Autoscaler,
+    Decision,
+    Load,
+    p90,
+    request_render_slots,
+    room_for,
+)
 from matfarm.errors import MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, failed_items, run_batch
 from matfarm.jobs.models import JobSpec
@@ -65,13 +74,21 @@ class Runner:
         self.active: dict[str, Active] = {}
         self.stopping = False
         self.finished = 0
+        self.autoscaler = Autoscaler()
+        self.recent: collections.deque[float] = collections.deque(maxlen=64)
+        """Render times of this runner's latest renders (the policy's latency)."""
+        self.scaling: dict[str, Any] = {}
+        """The policy's latest decision (in the heartbeat)."""
+        self.requested = 0
+        """Render workers asked of the Ray autoscaler (0: no request standing)."""
 
     async def run(self, stop: asyncio.Event, until_idle: bool = False) -> None:
         """Work until ``stop`` is set (``until_idle``: also stop when no job is left)."""
         touched = swept = 0.0
         while not stop.is_set():
             now = time.monotonic()
-            self._apply_pool_target()
+            if not self._autoscale():
+                self._apply_pool_target()
             self._heartbeat()
             for job_id, act in list(self.active.items()):
                 if act.task.done():
@@ -218,6 +235,7 @@ class Runner:
     def _observe(self, result: Any) -> None:
         if result.render_s:
             self.store.observe_render(result.render_s)
+            self.recent.append(result.render_s)
         self.store.count("renders")
 
     def _apply_pool_target(self) -> None:
@@ -227,6 +245,44 @@ class Runner:
             log.info("resizing the render pool %d -> %d", pool.size, target)
             pool.resize(target)
 
+    def _autoscale(self) -> bool:
+        """Apply the autoscaling policy to the render pool if it is enabled; whether it is."""
+        cfg = self.store.autoscale("render")
+        if cfg is None or not cfg.enabled:
+            self.scaling = {}
+            return False
+        pool = self.shared.pool
+        size, pending = pool.size, pool.pending()
+        load = Load(workers=size, busy=min(size, pending), queued_renders=max(0, pending - size),
+                    waiting_jobs=sum(self.store.queue_depth().values()),
+                    running_jobs=len(self.active), latency_s=p90(self.recent))
+        decision = self.autoscaler.decide(load, cfg)
+        target = self._fit_cluster(decision, size, getattr(pool, "render_threads", 1))
+        self.scaling = {"desired": decision.size, "reason": decision.reason,
+                        "requested": self.requested, "min": cfg.min_workers,
+                        "max": cfg.max_workers}
+        if target != size:
+            log.info("autoscaling the render pool %d -> %d (%s)", size, target, decision.reason)
+            pool.resize(target)
+        return True
+
+    def _fit_cluster(self, decision: Decision, size: int, threads: int) -> int:
+        """The size to resize to now: growth is capped at what the cluster can place (a pool
+        actor that cannot be placed would hold its requests), and the Ray autoscaler is asked
+        for the rest; a standing request is withdrawn once met or no longer wanted."""
+        target = decision.size
+        if self.requested and (size >= self.requested or target < size):
+            request_render_slots(0, threads)
+            self.requested = 0
+        if target <= size:
+            return target
+        room = room_for(threads)
+        if room is None or target - size <= room:
+            return target
+        if self.requested != target and request_render_slots(target, threads):
+            self.requested = target
+        return size + room
+
     def _heartbeat(self) -> None:
         pool = self.shared.pool
         stats = getattr(pool, "stats", None)
@@ -234,7 +290,7 @@ class Runner:
             "workers": pool.size, "busy": min(pool.size, pool.pending()),
             "jobs": sorted(self.active), "max_jobs": self.max_jobs,
             "finished": self.finished, "time": time.time(),
-            "completed": getattr(stats, "completed", 0)})
+            "completed": getattr(stats, "completed", 0), "autoscale": self.scaling})
 
     def sweep(self) -> int:
         """Remove artifact folders of jobs whose records have expired; how many."""

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Every Redis key matfarm uses, built here and nowhere else.
 
-Ids that go into keys are made by the server (job ids: 32 hex digits; token digests: SHA-256
-hex), never taken from a request as they are.
+Ids that go into keys are made by the server (job ids: 32 hex digits; token and client-address
+digests: SHA-256 hex), never taken from a request as they are.
 """
 
 from __future__ import annotations
@@ -54,6 +54,12 @@ def token(digest: str) -> str:
     return f"{PREFIX}token:{digest}"
 
 
+def auth_failures(client_digest: str) -> str:
+    """String (with a TTL: the rate-limit window): failed token lookups from one client
+    address, by the address's SHA-256."""
+    return f"{PREFIX}authfail:{client_digest}"
+
+
 def runner(runner_id: str) -> str:
     """String (with a TTL): a live runner's heartbeat (JSON: pool size, busy, jobs)."""
     return f"{PREFIX}runner:{runner_id}"
@@ -67,6 +73,12 @@ def runners_pattern() -> str:
 def pool_target() -> str:
     """String: the render-pool size operators asked for."""
     return f"{PREFIX}cluster:workers"
+
+
+def autoscale(pool: str) -> str:
+    """Hash: a pool's autoscaling bounds and pace (``pool``: one of ``cluster.autoscale.POOLS``,
+    checked by the caller)."""
+    return f"{PREFIX}cluster:autoscale:{pool}"
 
 
 def metrics() -> str:

@@ -9,6 +9,7 @@ import sys
 
 from matfarm import __version__
 from matfarm.commands import augment as augment_cmd
+from matfarm.commands import cluster as cluster_cmd
 from matfarm.commands import eval as eval_cmd
 from matfarm.commands import library as library_cmd
 from matfarm.commands import model as model_cmd
@@ -25,7 +26,8 @@ from matfarm.commands import transpile as transpile_cmd
 COMMANDS = {"render": render_cmd, "transpile": transpile_cmd, "params": params_cmd,
             "mutate": mutate_cmd, "score": score_cmd, "run": run_cmd, "model": model_cmd,
             "serve": serve_cmd, "runner": serve_cmd, "submit": submit_cmd, "status": submit_cmd,
-            "token": token_cmd, "eval": eval_cmd, "augment": augment_cmd, "library": library_cmd}
+            "token": token_cmd, "eval": eval_cmd, "augment": augment_cmd, "library": library_cmd,
+            "cluster": cluster_cmd}
 
 
 def build_parser() -> argparse.ArgumentParser:

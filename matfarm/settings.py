@@ -27,6 +27,8 @@
 | ``MATFARM_DATA_DIR`` | service data: artifacts, local Redis files | ``~/.local/share/matfarm`` |
 | ``MATFARM_MODELS_DIR`` | models the service may serve (jobs name a subfolder) | none |
 | ``MATFARM_RECLAIM_MS`` | a job idle this long in a dead runner's hands is taken over | 30000 |
+| ``MATFARM_AUTH_FAILURES`` | unknown tokens per client address and window, then 429 (0: off) | 20 |
+| ``MATFARM_AUTH_WINDOW_S`` | that window in seconds (an address's first failure opens it) | 60 |
 | ``MATFARM_TOKEN`` | API token for ``matfarm submit`` / ``status`` | none |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
@@ -89,6 +91,11 @@ class Settings:
     models_dir: str | None = None
     api_token: str | None = field(default=None, repr=False)
     reclaim_ms: int = 30000
+    auth_failures: int = 20
+    """Unknown API tokens one client address may present per window before every request
+    from it gets 429 until the window ends (0: no limit)."""
+    auth_window_s: int = 60
+    """The rate-limit window (seconds), opened by an address's first unknown token."""
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -99,6 +106,13 @@ def _int(env: Mapping[str, str], key: str, default: int) -> int:
         return int(raw)
     except ValueError as err:
         raise ConfigError(f"{key} must be an integer, got {raw!r}") from err
+
+
+def _at_least(env: Mapping[str, str], key: str, default: int, low: int) -> int:
+    value = _int(env, key, default)
+    if value < low:
+        raise ConfigError(f"{key} must be at least {low}, got {value}")
+    return value
 
 
 def _choice(env: Mapping[str, str], key: str, allowed: tuple[str, ...]) -> str:
@@ -137,6 +151,8 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         models_dir=env.get("MATFARM_MODELS_DIR") or None,
         api_token=env.get("MATFARM_TOKEN") or None,
         reclaim_ms=_int(env, "MATFARM_RECLAIM_MS", 30000),
+        auth_failures=_at_least(env, "MATFARM_AUTH_FAILURES", 20, 0),
+        auth_window_s=_at_least(env, "MATFARM_AUTH_WINDOW_S", 60, 1),
         hf_cache=_hf_cache(env),
     )
 

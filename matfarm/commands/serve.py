@@ -85,7 +85,8 @@ def _serve(env: Any, store: Any, args: argparse.Namespace) -> int:
         if args.workers:
             cmd += ["--workers", str(args.workers)]
         runner = subprocess.Popen(cmd)
-    app = create_app(store, ApiSettings(models_dir=env.models_dir))
+    app = create_app(store, ApiSettings(models_dir=env.models_dir, auth_failures=env.auth_failures,
+                                        auth_window_s=env.auth_window_s))
     sys.stderr.write(f"matfarm serve: http://{args.host}:{args.port}/ (API under /v1,"
                      " docs at /docs)\n")
     try:
