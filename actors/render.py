@@ -116,6 +116,11 @@ class RenderActor:
         """See :meth:`RenderWorker.info`."""
         return self.worker.info()
 
+    @ray.method(concurrency_group=CONTROL)
+    def node_id(self) -> str:
+        """The Ray node the actor runs on (hex id)."""
+        return ray.get_runtime_context().get_node_id()
+
     def reconfigure(self, settings: WorkerSettings) -> None:
         """See :meth:`RenderWorker.reconfigure`."""
         self.worker.reconfigure(settings)
