@@ -13,6 +13,7 @@ queues nothing.
 from __future__ import annotations
 
 import asyncio
+import errno
 import json
 import math
 import re
@@ -175,6 +176,17 @@ class Context:
         _check_seed(spec)
         return spec, given.priority
 
+    async def stored(self, create: Any, *args: Any) -> tuple[JobRecord, bool]:
+        """Run a store ``create`` off the event loop; a full artifact disk is a 507 (and
+        nothing is queued)."""
+        try:
+            return await asyncio.to_thread(create, *args)
+        except OSError as err:
+            if err.errno not in (errno.ENOSPC, errno.EDQUOT):
+                raise
+            raise ApiError(507, "disk_full", "the server's artifact disk is full; try again"
+                           " later") from err
+
     def batch_spec_from(self, kind: str, text: str | None) -> Any:
         """A checked batch spec (models resolved to the server's folders) from the form."""
         if kind not in KINDS:
@@ -308,8 +320,8 @@ async def create_job(image: UploadFile = File(...), spec: str | None = Form(defa
         raise ApiError(status, "invalid_image", str(err)) from err
     if idempotency_key is not None and len(idempotency_key) > 200:
         raise ApiError(400, "invalid", "Idempotency-Key is longer than 200 characters")
-    rec, created = await asyncio.to_thread(c.store.create, who[0], job_spec, priority, data,
-                                           suffix, idempotency_key)
+    rec, created = await c.stored(c.store.create, who[0], job_spec, priority, data, suffix,
+                                  idempotency_key)
     return JSONResponse(_view(rec, c.store), status_code=201 if created else 200)
 
 
@@ -395,9 +407,8 @@ async def create_batch(kind: str = Form(...), files: list[UploadFile] = File(...
                                           limits)
     except InputError as err:
         raise ApiError(400, "invalid_input", str(err)) from err
-    rec, created = await asyncio.to_thread(
-        c.store.create_batch, who[0], kind, msgspec.to_builtins(batch), priority, checked,
-        idempotency_key)
+    rec, created = await c.stored(c.store.create_batch, who[0], kind,
+                                  msgspec.to_builtins(batch), priority, checked, idempotency_key)
     return JSONResponse(_view(rec, c.store), status_code=201 if created else 200)
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import asyncio
 import collections
+import errno
 import logging
 import os
 import shutil
@@ -46,6 +47,7 @@ from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
 log = logging.getLogger(__name__)
 SAMPLING_KEYS = ("tried", "valid", "n", "k", "k_target", "n_max")
 BATCH_KEYS = ("total", "done", "failed", "resumed")
+DISK_FULL = (errno.ENOSPC, errno.EDQUOT)
 TICK_S = 0.5
 TOUCH_S = 5.0
 SWEEP_S = 600.0
@@ -160,10 +162,9 @@ class Runner:
             view.close()
             why = str(err)
             store.update(job_id, lambda r: _end(r, "failed", why))
-        except Exception as err:  # a bug must fail the job, not the runner
+        except Exception as err:  # a bug (or a full disk) must fail the job, not the runner
             view.close()
-            log.error("job %s: %s", job_id, traceback.format_exc())
-            why = f"internal error: {type(err).__name__}: {err}"
+            why = _failure(job_id, err)
             store.update(job_id, lambda r: _end(r, "failed", why))
         else:
             view.close()
@@ -302,6 +303,21 @@ class Runner:
                 shutil.rmtree(folder, ignore_errors=True)
                 removed += 1
         return removed
+
+
+def _failure(job_id: str, err: Exception) -> str:
+    """Why an unexpected exception failed a job (a bug is logged with its traceback)."""
+    if isinstance(err, OSError) and err.errno in DISK_FULL:
+        return disk_full_reason(err)
+    log.error("job %s: %s", job_id, traceback.format_exc())
+    return f"internal error: {type(err).__name__}: {err}"
+
+
+def disk_full_reason(err: OSError) -> str:
+    """What a user is told when the artifact disk filled up under their job."""
+    return (f"the artifact disk is full ({err.strerror}"
+            f"{f': {err.filename}' if err.filename else ''}); submit it again when an"
+            " operator has made room")
 
 
 def _end(rec: JobRecord, state: str, error: str | None = None) -> bool:

@@ -17,6 +17,7 @@ import hashlib
 import json
 import math
 import secrets
+import shutil
 import time
 import uuid
 from collections.abc import Callable
@@ -144,8 +145,14 @@ class JobStore:
                     time.sleep(0.1)
                 raise InputError("a job with this idempotency key is still being created")
         folder = self.folder(job_id)
-        folder.mkdir(parents=True)
-        name = write(folder)
+        try:
+            folder.mkdir(parents=True)
+            name = write(folder)
+        except OSError:
+            shutil.rmtree(folder, ignore_errors=True)  # nothing half-written stays
+            if idempotency_key is not None:
+                self.r.delete(keys.idempotency(owner, digest))
+            raise
         rec = JobRecord(id=job_id, owner=owner, kind=kind, priority=priority, image=name,
                         spec=spec, created=time.time())
         pipe = self.r.pipeline()
