@@ -67,7 +67,9 @@ def connect(settings: ClusterSettings | None = None) -> ClusterInfo:
                          runtime_env=runtime_env, log_to_driver=False)
             else:
                 cpus = settings.num_cpus or os.cpu_count() or 1
-                ray.init(num_cpus=cpus, num_gpus=settings.sampler_gpus,
+                # "local": a new embedded instance even when another cluster runs on this
+                # machine (Ray would otherwise join the one /tmp/ray/ray_current_cluster names)
+                ray.init(address="local", num_cpus=cpus, num_gpus=settings.sampler_gpus,
                          resources={BLENDER_SLOT: float(settings.render_slots or cpus),
                                     SAMPLER_GPU: float(settings.sampler_gpus),
                                     SCORER_SLOT: float(settings.scorer_slots)},

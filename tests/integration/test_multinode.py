@@ -96,3 +96,19 @@ def test_pools_are_placed_by_resources_and_survive_a_node_removed_mid_job(cluste
     assert strip_timings(json.loads((tmp_path / "b" / "result.json").read_text())) == reference
     assert len(survivors) == 2 and victim_id not in survivors  # replaced on the spare node
     assert set(survivors) <= render_ids
+
+
+def test_an_embedded_ray_never_joins_another_cluster_on_the_machine(cluster):
+    """With a cluster running here (the fixture's), a process asking for an embedded Ray gets
+    its own, not the running one (Ray's default would join the latest cluster started)."""
+    import subprocess
+    import sys
+
+    code = ("import json; from matfarm.cluster.connect import ClusterSettings, connect, "
+            "disconnect; info = connect(ClusterSettings(num_cpus=1, render_slots=1)); "
+            "print(json.dumps(info.resources)); disconnect()")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    resources = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert resources[BLENDER_SLOT] == 1 and resources["CPU"] == 1  # not the fixture's 3 / 4
