@@ -124,7 +124,12 @@ function newPage() {
 
 /** An object URL for a job artifact (fetched with the auth header). */
 async function artifactUrl(jobId, name) {
-  const res = await api(`/v1/jobs/${jobId}/artifacts/${name}`, { signal: page.abort.signal });
+  return fetchedUrl(`/v1/jobs/${jobId}/artifacts/${name}`);
+}
+
+/** An object URL for any API download (fetched with the auth header). */
+async function fetchedUrl(path) {
+  const res = await api(path, { signal: page.abort.signal });
   const url = URL.createObjectURL(await res.blob());
   page.urls.push(url);
   return url;
@@ -142,18 +147,23 @@ function artifactImg(jobId, name, alt) {
 
 /** A download link: fetched as a blob on click, then saved under its name. */
 function downloadLink(jobId, name) {
-  return el("a", { href: "#", class: "download", dataset: { name }, onclick: async (ev) => {
+  return fileLink(`/v1/jobs/${jobId}/artifacts/${name}`, name.split("/").pop(), name);
+}
+
+/** A link that fetches ``path`` with the auth header, then saves it as ``filename``. */
+function fileLink(path, filename, label) {
+  return el("a", { href: "#", class: "download", dataset: { name: label }, onclick: async (ev) => {
     const link = ev.currentTarget;
     if (link.download) return; // already fetched: let the browser save it
     ev.preventDefault();
     try {
-      link.href = await artifactUrl(jobId, name);
-      link.download = name.split("/").pop();
+      link.href = await fetchedUrl(path);
+      link.download = filename;
       link.click();
     } catch (err) {
       link.after(errorBox(err));
     }
-  } }, name);
+  } }, label);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -333,6 +343,7 @@ async function viewJobs(view, _parts, params) {
 }
 
 function jobRow(job) {
+  if (job.kind && job.kind !== "run") return batchRow(job);
   const s = job.summary || {};
   const p = job.progress || {};
   const n = s.n ?? p.n;
@@ -345,6 +356,22 @@ function jobRow(job) {
     el("td", {}, fmt(s.best_loss ?? p.best_loss)),
     el("td", {}, el("a", { href: `#/job/${job.id}` }, "open"), " ",
       job.state === "done" ? downloadLink(job.id, "result.json") : null));
+}
+
+/** A batch (eval, library, augment) in the job list: its items and its outputs as a zip. */
+function batchRow(job) {
+  const p = job.progress || {};
+  const items = p.items_total === undefined ? "–"
+    : `${(p.items_done || 0) + (p.items_failed || 0)} / ${p.items_total} items`;
+  return el("tr", { class: "job-row batch-row", dataset: { id: job.id } },
+    el("td", { class: "mono" }, job.id),
+    el("td", {}, stateBadge(job.state)),
+    el("td", {}, when(job.created)),
+    el("td", {}, `${job.kind}: ${items}`),
+    el("td", {}, p.items_failed ? `${p.items_failed} failed` : "–"),
+    el("td", {}, TERMINAL.has(job.state)
+      ? fileLink(`/v1/batches/${job.id}/archive`, `matfarm-${job.id}.zip`, "outputs.zip")
+      : null));
 }
 
 const stateBadge = (state) => el("span", { class: `state state-${state}` }, state);

@@ -205,3 +205,22 @@ def test_cluster_page_refuses_a_user(service):
     assert not page.root.find(id="cluster-workers"), page.why
     errors = page.root.find(cls="error")
     assert errors and "forbidden" in errors[0].text(), page.why
+
+
+@needs_chromium
+def test_job_list_shows_a_batch_with_its_outputs(service):
+    token = service.token(role="user", name="una")
+    program = REPO / "materials" / "library" / "brick" / "red_brick_running_bond.py"
+    resp = service.request(
+        "POST", "/v1/batches", token,
+        data={"kind": "augment",
+              "spec": json.dumps({"variants": 1, "max_trials": 2, "preset": SPEC["preset"]})},
+        files=[("files", ("bricks/red.py", program.read_bytes(), "text/x-python"))])
+    assert resp.status_code == 201, resp.text
+    batch = service.wait(token, resp.json()["id"], timeout=600)
+    assert batch["state"] == "done", batch
+    page = Page(page_url(service, token, "jobs"))
+    rows = page.root.find("tr", cls="batch-row")
+    assert len(rows) == 1, page.why
+    text = rows[0].text()
+    assert "augment: 1 / 1 items" in text and "outputs.zip" in text, text
