@@ -4,7 +4,6 @@ manifest's references; and the listing and archive of a batch's outputs."""
 
 from __future__ import annotations
 
-import json
 import re
 import zipfile
 from dataclasses import dataclass
@@ -14,6 +13,7 @@ from matfarm.api.uploads import UploadLimits, check_image
 from matfarm.errors import InputError
 from matfarm.jobs.batch import IMAGE_SUFFIXES, PROGRAM_SUFFIXES
 from matfarm.jobs.batches import MANIFEST
+from matfarm.jobs.evaluate import manifest_entries, program_is_text
 
 PART = re.compile(r"[A-Za-z0-9][A-Za-z0-9._ -]{0,99}")
 ALLOWED = {"eval": ("image", "program", "manifest"), "library": ("image", "program"),
@@ -115,24 +115,14 @@ def _check_manifest(files: dict[str, bytes]) -> None:
         text = files[MANIFEST].decode("utf-8")
     except UnicodeDecodeError as err:
         raise InputError(f"{MANIFEST}: not UTF-8 text") from err
-    for number, line in enumerate(text.splitlines(), start=1):
-        if not line.strip():
-            continue
-        try:
-            entry = json.loads(line)
-        except json.JSONDecodeError as err:
-            raise InputError(f"{MANIFEST}:{number}: not JSON ({err.msg})") from err
-        if not isinstance(entry, dict) or not isinstance(entry.get("image"), str):
-            raise InputError(f"{MANIFEST}:{number}: each line needs an \"image\"")
+    for where, entry in manifest_entries(text, MANIFEST):
         refs = [entry["image"]]
         program = entry.get("program")
-        if isinstance(program, str) and "\n" not in program and \
-                "def shader_material" not in program:
+        if isinstance(program, str) and not program_is_text(program):
             refs.append(program)
         for ref in refs:
             if ref.replace("\\", "/") not in files:
-                raise InputError(f"{MANIFEST}:{number}: {ref!r} is not one of the uploaded"
-                                 " files")
+                raise InputError(f"{where}: {ref!r} is not one of the uploaded files")
 
 
 def output_names(folder: Path, limit: int) -> list[str]:

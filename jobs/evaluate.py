@@ -24,6 +24,7 @@ import re
 import shutil
 import time
 import uuid
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -149,25 +150,40 @@ def load_dataset(path: Path) -> list[Item]:
         return collect([path], IMAGE_SUFFIXES)
     if not path.is_file():
         raise InputError(f"{path}: no such folder or manifest")
-    items: list[Item] = []
     seen: set[str] = set()
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
-        if not line.strip():
-            continue
-        items.append(_manifest_item(path, number, line, seen))
+    items = [_manifest_item(path, where, entry, seen)
+             for where, entry in manifest_entries(path.read_text(encoding="utf-8"), str(path))]
     if not items:
         raise InputError(f"{path}: the manifest lists no images")
     return items
 
 
-def _manifest_item(path: Path, number: int, line: str, seen: set[str]) -> Item:
-    where = f"{path}:{number}"
-    try:
-        entry = json.loads(line)
-    except json.JSONDecodeError as err:
-        raise InputError(f"{where}: not JSON ({err.msg})") from err
-    if not isinstance(entry, dict) or not isinstance(entry.get("image"), str):
-        raise InputError(f"{where}: each line needs an \"image\" path")
+def manifest_entries(text: str, name: str) -> Iterator[tuple[str, dict[str, Any]]]:
+    """(``name:line``, entry) for every non-blank line of a manifest (the API checks uploads
+    with it too).
+
+    Raises:
+        InputError: A line is not a JSON object with an ``image`` string.
+    """
+    for number, line in enumerate(text.splitlines(), start=1):
+        if not line.strip():
+            continue
+        where = f"{name}:{number}"
+        try:
+            entry = json.loads(line)
+        except json.JSONDecodeError as err:
+            raise InputError(f"{where}: not JSON ({err.msg})") from err
+        if not isinstance(entry, dict) or not isinstance(entry.get("image"), str):
+            raise InputError(f"{where}: each line needs an \"image\" path")
+        yield where, entry
+
+
+def program_is_text(program: str) -> bool:
+    """Whether a manifest's ``program`` is the program itself rather than a path."""
+    return "\n" in program or "def shader_material" in program
+
+
+def _manifest_item(path: Path, where: str, entry: dict[str, Any], seen: set[str]) -> Item:
     image = path.parent / entry["image"]
     raw_id = entry.get("id", Path(entry["image"]).with_suffix("").as_posix())
     item_id = "/".join(safe_part(p) for p in str(raw_id).split("/") if p not in ("", ".", ".."))
@@ -187,7 +203,7 @@ def _manifest_item(path: Path, number: int, line: str, seen: set[str]) -> Item:
 
 
 def _program_text(base: Path, program: str, where: str) -> str:
-    if "\n" in program or "def shader_material" in program:
+    if program_is_text(program):
         return program
     file = base / program
     try:
