@@ -107,6 +107,7 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
     from matfarm.cluster.connect import ClusterSettings, connect
     from matfarm.cluster.resources import worker_plan
     from matfarm.jobs.run import Farm
+    from matfarm.scoring.config import ScoringConfig
     from matfarm.workers.studio import RenderSettings
     from matfarm.workers.supervisor import WorkerSettings
 
@@ -115,16 +116,16 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
     workers = target or workers
     info = connect(ClusterSettings(address=env.ray_address, render_slots=max(workers, 64),
                                    scorer_slots=max_jobs + 1))
-    wsettings = WorkerSettings(render=RenderSettings(threads=threads),
-                               group_library=env.node_groups, python=env.worker_python,
-                               max_nodes=env.max_nodes)
+    wsettings = WorkerSettings.from_settings(env, RenderSettings(threads=threads))
     # One CPU reserved per worker, so operators can grow the pool to the cluster's CPUs.
     shared = SharedPool(RayRenderPool(workers, wsettings, render_threads=1))
     cache = Path(env.cache_dir).expanduser()
     gpus = info.resources.get("GPU", 0) > 0
 
+    scoring = ScoringConfig.from_settings(env)
+
     def make_farm(pool: Any) -> Farm:
-        return Farm(pool, lambda m, t: RayScorer(m, t), cache, None,
+        return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, None,
                     make_sampler=lambda f, o: SamplerPool(f, env.sampler_replicas, o),
                     settings=env, gpus=gpus, threads=threads)
 

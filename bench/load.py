@@ -9,7 +9,13 @@ submitted id exists, ended ``done``, was started by a runner exactly once (``att
 exactly one terminal ``state`` event, and its result.json is there; and that the queue is empty
 at the end. Reports submit and status latency percentiles (p50, p90, p99, max) and throughput.
 
+With ``--soak`` the runner's Blender children are never recycled (``MATFARM_MAX_RENDERS`` and
+``MATFARM_RECYCLE_RSS_MB`` set out of reach) and their resident memory is sampled from /proc
+throughout, so a long run shows whether a worker's memory stays flat over all its renders:
+per child, the RSS after its warm-up (the first 10 % of its samples), at the end, and the most.
+
     .venv/bin/python bench/load.py [--jobs 200] [--clients 16] [--workers 2] [--max-jobs 4]
+        [--spec '{"n": 1, "k": 1, "mcmc_iters": 0, "preset": "draft"}'] [--soak]
         [--results bench/results-load-DATE.jsonl]
 """
 
@@ -31,6 +37,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
+TINY = {"n": 1, "k": 1, "mcmc_iters": 0, "preset": "draft"}
+CHILD = "matfarm.workers.child"
+"""What a render worker's Blender child has on its command line."""
 
 
 def percentiles(values: list[float]) -> dict[str, float]:
@@ -54,12 +63,17 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--max-jobs", type=int, default=4)
     ap.add_argument("--timeout", type=float, default=3600.0)
+    ap.add_argument("--spec", type=json.loads, default=TINY, help="each job's spec (JSON)")
+    ap.add_argument("--soak", action="store_true",
+                    help="no worker recycling; sample the Blender children's memory")
     ap.add_argument("--results", type=Path, default=None)
     args = ap.parse_args()
 
     from tests.service import Service
 
     root = Path(tempfile.mkdtemp(prefix="matfarm-load-"))
+    if args.soak:
+        os.environ.update(MATFARM_MAX_RENDERS=str(10**9), MATFARM_RECYCLE_RSS_MB=str(10**6))
     svc = Service(root)
     os.killpg(svc.runner.pid, signal.SIGTERM)  # the fixture's runner has one worker
     svc.runner.wait(timeout=60)
@@ -87,7 +101,7 @@ def run_load(svc, args) -> dict:
     stop = threading.Event()
 
     def submit(i: int) -> None:
-        spec = json.dumps({"n": 1, "k": 1, "mcmc_iters": 0, "preset": "draft", "seed": i})
+        spec = json.dumps({**args.spec, "seed": i})
         t0 = time.perf_counter()
         resp = svc.request("POST", "/v1/jobs", token, files={"image": image},
                            data={"spec": spec}, headers={"Idempotency-Key": f"load-{i}"})
@@ -115,9 +129,11 @@ def run_load(svc, args) -> dict:
             time.sleep(0.05)
 
     ended: dict[str, str] = {}
+    memory: dict[int, list[tuple[float, float]]] = {}
     t_start = time.monotonic()
-    with cf.ThreadPoolExecutor(args.clients + args.pollers) as pool:
+    with cf.ThreadPoolExecutor(args.clients + args.pollers + 1) as pool:
         pollers = [pool.submit(poll) for _ in range(args.pollers)]
+        pollers.append(pool.submit(sample_memory, memory, t_start, stop))
         list(pool.map(submit, range(args.jobs)))
         t_submitted = time.monotonic()
         wait_all(svc, ids, ended, args.jobs, args.timeout)
@@ -127,9 +143,66 @@ def run_load(svc, args) -> dict:
     wall = time.monotonic() - t_start
     return {"bench": "load", "date": time.strftime("%Y-%m-%d"), "jobs": args.jobs,
             "clients": args.clients, "workers": args.workers, "max_jobs": args.max_jobs,
+            "spec": args.spec, "soak": args.soak, "renders": renders(svc, ids),
+            "worker_memory": memory_summary(memory),
             "submit_wall_s": t_submitted - t_start, "wall_s": wall,
             "jobs_per_min": 60 * len(ended) / wall, "submit_latency_s": percentiles(submit_s),
             "status_latency_s": percentiles(status_s), **losses(svc, ids, ended, args.jobs)}
+
+
+def child_rss() -> dict[int, float]:
+    """Resident memory (MiB) of every render worker's Blender child, by pid, from /proc."""
+    out = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            if CHILD not in (entry / "cmdline").read_bytes().decode(errors="replace"):
+                continue
+            for line in (entry / "status").read_text().splitlines():
+                if line.startswith("VmRSS:"):
+                    out[int(entry.name)] = int(line.split()[1]) / 1024
+        except OSError:
+            continue  # gone meanwhile
+    return out
+
+
+def sample_memory(memory: dict[int, list[tuple[float, float]]], t_start: float,
+                  stop: threading.Event, every_s: float = 10.0) -> None:
+    """Append (seconds since start, RSS MiB) per child every ``every_s`` until ``stop``."""
+    while not stop.wait(every_s):
+        now = time.monotonic() - t_start
+        for pid, rss in child_rss().items():
+            memory.setdefault(pid, []).append((now, rss))
+
+
+def memory_summary(memory: dict[int, list[tuple[float, float]]]) -> dict:
+    """Per child: life span sampled, RSS after warm-up (first 10 % of samples), last, max."""
+    children = []
+    for pid, samples in sorted(memory.items()):
+        warm = samples[len(samples) // 10]
+        children.append({"pid": pid, "first_s": samples[0][0], "last_s": samples[-1][0],
+                         "samples": len(samples), "rss_warm_mb": warm[1],
+                         "rss_last_mb": samples[-1][1],
+                         "rss_max_mb": max(r for _, r in samples),
+                         "drift_mb": samples[-1][1] - warm[1]})
+    return {"children_seen": len(children), "children": children}
+
+
+def renders(svc, ids: list[str]) -> dict:
+    """Renders the jobs asked for, from their result.json: candidates, MCMC proposals and the
+    export of the best (the library's ranking renders are cached and not counted)."""
+    candidates = proposals = exports = 0
+    for job_id in ids:
+        path = svc.store.folder(job_id) / "result.json"
+        if not path.is_file():
+            continue
+        result = json.loads(path.read_text())
+        candidates += len(result.get("candidates") or [])
+        proposals += len(result.get("mcmc") or [])
+        exports += result.get("best") is not None
+    return {"candidates": candidates, "mcmc": proposals, "exports": exports,
+            "total": candidates + proposals + exports}
 
 
 def wait_all(svc, ids: list[str], ended: dict[str, str], expected: int,

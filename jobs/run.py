@@ -96,6 +96,15 @@ class Farm:
     threads: int | None = None
     """Render threads to use with the spec's preset (when ``render_settings`` is None)."""
 
+    def scoring(self) -> Any:
+        """The scoring configuration of this farm's settings (``MATFARM_VGG19_WEIGHTS`` ...);
+        ``None`` (the defaults) when the farm has no settings."""
+        if self.settings is None:
+            return None
+        from matfarm.scoring.config import ScoringConfig
+
+        return ScoringConfig.from_settings(self.settings)
+
     def settings_for(self, preset: str) -> RenderSettings:
         """What this farm renders a job of render preset ``preset`` with."""
         if self.render_settings is not None:
@@ -113,7 +122,7 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     out.mkdir(parents=True, exist_ok=True)
     (out / "input.jpg").write_bytes(target)
     settings = farm.settings_for(spec.preset)
-    metric = choose_metric(spec.metric)
+    metric = choose_metric(spec.metric, farm.scoring())
     scorer = await _make_scorer(farm, metric, target)
     try:
         return await _run(image, spec, farm, out, progress, target, settings, scorer, t_start)

@@ -58,6 +58,14 @@ class WorkerSettings:
     python: str = sys.executable
     """Interpreter that runs the child (it must have bpy)."""
 
+    @classmethod
+    def from_settings(cls, env: Any, render: RenderSettings | None = None) -> WorkerSettings:
+        """Worker settings from matfarm's ``Settings`` (the ``MATFARM_*`` environment): node
+        groups, interpreter, node cap and the recycling limits, with ``render`` for the studio."""
+        return cls(render=render or RenderSettings(), group_library=env.node_groups,
+                   python=env.worker_python, max_nodes=env.max_nodes,
+                   max_renders=env.max_renders, recycle_rss_mb=env.recycle_rss_mb)
+
 
 class Supervisor:
     """One supervised Blender child; ``render`` is the whole interface."""

@@ -83,8 +83,7 @@ def _validate(variants: list[dict[str, Any]]) -> None:
     from matfarm.workers.supervisor import Supervisor, WorkerSettings
 
     env = load_settings()
-    with Supervisor(WorkerSettings(group_library=env.node_groups,
-                                   python=env.worker_python)) as sup:
+    with Supervisor(WorkerSettings.from_settings(env)) as sup:
         for v in variants:
             res = sup.render(RenderRequest(request_id=uuid.uuid4().hex, source=v["source"]))
             v.update(valid=res.valid, error_kind=res.error_kind, reason=res.reason,

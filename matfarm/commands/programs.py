@@ -59,8 +59,7 @@ def describe_inputs(paths: list[Path], source_dialect: str = "auto",
     env = load_settings()
     inputs = [read_input(p) for p in paths]
     out: list[Described | str] = []
-    with Supervisor(WorkerSettings(group_library=env.node_groups,
-                                   python=env.worker_python, max_nodes=env.max_nodes)) as sup:
+    with Supervisor(WorkerSettings.from_settings(env)) as sup:
         for (source, blend), path in zip(inputs, paths, strict=True):
             res = sup.render(RenderRequest(request_id=uuid.uuid4().hex, source=source,
                                            name=path.stem, dialect=source_dialect,

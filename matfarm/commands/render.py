@@ -107,9 +107,7 @@ def run(args: argparse.Namespace) -> int:
     if workers > 1 and settings.threads == 0:
         settings = settings.replace(threads=max(1, (os.cpu_count() or 1) // workers))
     env = load_settings()
-    wsettings = WorkerSettings(render=settings, group_library=env.node_groups,
-                               max_renders=env.max_renders, recycle_rss_mb=env.recycle_rss_mb,
-                               max_nodes=env.max_nodes, python=env.worker_python)
+    wsettings = WorkerSettings.from_settings(env, settings)
     names = _out_names([p for p, _ in programs])
     jobs = list(zip(programs, names, strict=True))
     sups = [Supervisor(wsettings) for _ in range(workers)]

@@ -141,20 +141,21 @@ def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, 
     from matfarm.actors.scorer import LocalScorer, RayScorer
     from matfarm.cluster.resources import worker_plan
     from matfarm.jobs.run import Farm
+    from matfarm.scoring.config import ScoringConfig
     from matfarm.settings import load_settings
     from matfarm.workers.supervisor import WorkerSettings
 
     env = load_settings()
+    scoring = ScoringConfig.from_settings(env)
     workers, threads = worker_plan(os.cpu_count() or 1, args.workers)
     render = settings.replace(threads=threads)
-    wsettings = WorkerSettings(render=render, group_library=env.node_groups,
-                               python=env.worker_python, max_nodes=env.max_nodes)
+    wsettings = WorkerSettings.from_settings(env, render)
     cache = Path(env.cache_dir).expanduser()
     if args.local:
         import torch
 
         pool = LocalRenderPool(workers, wsettings)
-        return Farm(pool, lambda m, t: LocalScorer(m, t), cache, render, settings=env,
+        return Farm(pool, lambda m, t: LocalScorer(m, t, scoring), cache, render, settings=env,
                     gpus=torch.cuda.is_available()), None
     from matfarm.cluster.connect import ClusterSettings, connect, disconnect
 
@@ -164,7 +165,7 @@ def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, 
 
     replicas = args.sampler_replicas or env.sampler_replicas
     pool = RayRenderPool(workers, wsettings, render_threads=max(1, threads or 1))
-    return Farm(pool, lambda m, t: RayScorer(m, t), cache, render,
+    return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, render,
                 make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=env,
                 gpus=info.resources.get("GPU", 0) > 0), disconnect if info.started else None
 
