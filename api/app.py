@@ -123,14 +123,15 @@ def _cursor(cursor: float | None) -> float | None:
     return cursor
 
 
-def _view(rec: JobRecord, store: JobStore) -> dict[str, Any]:
+def _view(rec: JobRecord, c: Context) -> dict[str, Any]:
     out = msgspec.to_builtins(rec)
     out.pop("image", None)
-    folder = store.folder(rec.id)
+    folder = c.store.folder(rec.id)
     if rec.kind == "run":
         out["artifacts"] = artifact_names(folder) if folder.is_dir() else []
     else:
-        out["outputs"] = output_names(folder / "output", BatchLimits().max_outputs_listed)
+        out["outputs"] = output_names(folder / "output",
+                                      c.settings.batch_limits.max_outputs_listed)
     return out
 
 
@@ -322,7 +323,7 @@ async def create_job(image: UploadFile = File(...), spec: str | None = Form(defa
         raise ApiError(400, "invalid", "Idempotency-Key is longer than 200 characters")
     rec, created = await c.stored(c.store.create, who[0], job_spec, priority, data, suffix,
                                   idempotency_key)
-    return JSONResponse(_view(rec, c.store), status_code=201 if created else 200)
+    return JSONResponse(_view(rec, c), status_code=201 if created else 200)
 
 
 @router.get("/v1/jobs", summary="List your jobs")
@@ -335,13 +336,13 @@ def list_jobs(state: str | None = None, limit: int = 50, cursor: float | None = 
         raise ApiError(422, "invalid", f"state must be one of {', '.join(STATES)}")
     owner = None if (all and who[1] == "operator") else who[0]
     recs, nxt = c.store.list(owner, state, limit, _cursor(cursor))
-    return {"jobs": [_view(r, c.store) for r in recs], "next_cursor": nxt}
+    return {"jobs": [_view(r, c) for r in recs], "next_cursor": nxt}
 
 
 @router.get("/v1/jobs/{job_id}", summary="One job")
 def get_job(job_id: str, c: Context = Depends(ctx),
             who: tuple[str, str] = Depends(caller)) -> Any:
-    return _view(c.own(job_id, who), c.store)
+    return _view(c.own(job_id, who), c)
 
 
 @router.post("/v1/jobs/{job_id}/cancel", summary="Cancel a job")
@@ -350,7 +351,7 @@ def cancel_job(job_id: str, c: Context = Depends(ctx),
     rec = c.own(job_id, who)
     if rec.state not in TERMINAL:
         rec = c.store.request_cancel(job_id)
-    return _view(rec, c.store)
+    return _view(rec, c)
 
 
 @router.get("/v1/jobs/{job_id}/events", summary="Progress as server-sent events")
@@ -409,7 +410,7 @@ async def create_batch(kind: str = Form(...), files: list[UploadFile] = File(...
         raise ApiError(400, "invalid_input", str(err)) from err
     rec, created = await c.stored(c.store.create_batch, who[0], kind,
                                   msgspec.to_builtins(batch), priority, checked, idempotency_key)
-    return JSONResponse(_view(rec, c.store), status_code=201 if created else 200)
+    return JSONResponse(_view(rec, c), status_code=201 if created else 200)
 
 
 @router.get("/v1/batches", summary="List your batches")
@@ -418,7 +419,7 @@ def list_batches(limit: int = 50, cursor: float | None = None, c: Context = Depe
     if not 1 <= limit <= 500:
         raise ApiError(422, "invalid", "limit must be 1..500")
     recs, nxt = c.store.list(who[0], None, limit, _cursor(cursor))
-    return {"batches": [_view(r, c.store) for r in recs if r.kind != "run"],
+    return {"batches": [_view(r, c) for r in recs if r.kind != "run"],
             "next_cursor": nxt}
 
 
@@ -432,7 +433,7 @@ def _own_batch(c: Context, batch_id: str, who: tuple[str, str]) -> JobRecord:
 @router.get("/v1/batches/{batch_id}", summary="One batch")
 def get_batch(batch_id: str, c: Context = Depends(ctx),
               who: tuple[str, str] = Depends(caller)) -> Any:
-    return _view(_own_batch(c, batch_id, who), c.store)
+    return _view(_own_batch(c, batch_id, who), c)
 
 
 @router.post("/v1/batches/{batch_id}/cancel", summary="Cancel a batch")
@@ -441,7 +442,7 @@ def cancel_batch(batch_id: str, c: Context = Depends(ctx),
     rec = _own_batch(c, batch_id, who)
     if rec.state not in TERMINAL:
         rec = c.store.request_cancel(batch_id)
-    return _view(rec, c.store)
+    return _view(rec, c)
 
 
 @router.get("/v1/batches/{batch_id}/files/{name:path}", summary="Download one output file")

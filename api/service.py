@@ -127,6 +127,6 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
     def make_farm(pool: Any) -> Farm:
         return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, None,
                     make_sampler=lambda f, o: SamplerPool(f, env.sampler_replicas, o),
-                    settings=env, gpus=gpus, threads=threads)
+                    settings=env, gpus=gpus, threads=threads, resources=info.resources)
 
     return Runner(store, shared, make_farm, max_jobs, runner_id)

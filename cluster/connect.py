@@ -28,8 +28,9 @@ class ClusterSettings:
     """CPUs of the embedded Ray (``None``: all of this machine's)."""
     render_slots: int | None = None
     """Blender slots of the embedded Ray (``None``: one per CPU)."""
-    sampler_gpus: int = 0
-    """Sampler GPUs of the embedded Ray."""
+    sampler_gpus: int | None = None
+    """GPUs of the embedded Ray (``None``: the ones Ray detects). Given explicitly, the
+    embedded Ray also advertises that many ``matfarm_sampler_gpu`` slots."""
     scorer_slots: int = 1
     """Scorer slots of the embedded Ray."""
     namespace: str = "matfarm"
@@ -69,10 +70,12 @@ def connect(settings: ClusterSettings | None = None) -> ClusterInfo:
                 cpus = settings.num_cpus or os.cpu_count() or 1
                 # "local": a new embedded instance even when another cluster runs on this
                 # machine (Ray would otherwise join the one /tmp/ray/ray_current_cluster names)
+                slots = {BLENDER_SLOT: float(settings.render_slots or cpus),
+                         SCORER_SLOT: float(settings.scorer_slots)}
+                if settings.sampler_gpus:
+                    slots[SAMPLER_GPU] = float(settings.sampler_gpus)
                 ray.init(address="local", num_cpus=cpus, num_gpus=settings.sampler_gpus,
-                         resources={BLENDER_SLOT: float(settings.render_slots or cpus),
-                                    SAMPLER_GPU: float(settings.sampler_gpus),
-                                    SCORER_SLOT: float(settings.scorer_slots)},
+                         resources=slots,
                          namespace=settings.namespace, include_dashboard=False,
                          log_to_driver=False, runtime_env=runtime_env,
                          object_store_memory=settings.object_store_mb * 2**20,

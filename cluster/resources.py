@@ -8,6 +8,16 @@ SAMPLER_GPU = "matfarm_sampler_gpu"
 SCORER_SLOT = "matfarm_scorer_slot"
 """A scorer replica (metrics in torch, CPU or GPU)."""
 
+def gpu_sampler_options(gpus: int, resources: dict[str, float]) -> dict:
+    """Ray actor options of a sampler replica that needs ``gpus`` GPUs: on a cluster whose
+    compute-GPU nodes advertise ``matfarm_sampler_gpu`` (infra/k8s) it asks for those slots
+    too, so replicas never land on a graphics-GPU render node; elsewhere any GPU will do."""
+    options: dict = {"num_gpus": gpus}
+    if resources.get(SAMPLER_GPU, 0) > 0:
+        options["resources"] = {SAMPLER_GPU: gpus}
+    return options
+
+
 THREADS_PER_WORKER = 4
 """Default: one Blender render worker per this many cores."""
 

@@ -299,7 +299,8 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
     outcome = await run_items(works, ledger, parallel or max(1, 2 * farm.pool.size), progress,
                               retry_failed, stage="library")
     summary = finish(out, ledger, spec)
-    return {**summary, "items": outcome.total, "done": outcome.done, "failed": outcome.failed,
+    return {**summary, "items": outcome.total, "total": outcome.total, "done": outcome.done,
+            "failed": outcome.failed,
             "resumed": outcome.resumed}
 
 

@@ -491,7 +491,8 @@ def _summary(items: list[Item], ledger: Ledger, spec: AugmentSpec, counter: Toke
         for k, v in e["rejected"].items():
             rejected[k] = rejected.get(k, 0) + v
     strip = {"item", "state", "files"}
-    return {"materials": len(items), "done": len(done), "failed": len(failed),
+    return {"materials": len(items), "total": len(items), "done": len(done),
+            "failed": len(failed),
             "resumed": resumed, "originals": len(done),
             "variations": sum(e["variants"] for e in done.values()),
             "trials": sum(e["trials"] for e in done.values()),

@@ -87,9 +87,5 @@ async def run_batch(kind: str, spec: Any, inputs: Path, farm: Any, out: Path,
 
 
 def failed_items(summary: dict[str, Any]) -> tuple[int, int]:
-    """(failed, total) items of a batch summary (the kinds name them differently)."""
-    failed = summary.get("failed", 0)
-    failed = len(failed) if isinstance(failed, (list, dict)) else int(failed)
-    total = summary.get("runs", summary.get("items", summary.get("materials", 0)))
-    total = len(total) if isinstance(total, (list, dict)) else int(total)
-    return failed, total
+    """(failed, total) items of a batch summary (every kind's summary has both counts)."""
+    return int(summary["failed"]), int(summary["total"])

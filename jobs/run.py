@@ -93,6 +93,8 @@ class Farm:
     """Process settings (``matfarm.settings.Settings``) for model samplers."""
     gpus: bool = False
     """Whether the cluster has GPUs for sampler replicas."""
+    resources: dict[str, float] | None = None
+    """The cluster's resources (``ray.cluster_resources()``): where GPU replicas may go."""
     threads: int | None = None
     """Render threads to use with the spec's preset (when ``render_settings`` is None)."""
 
@@ -106,11 +108,17 @@ class Farm:
         return ScoringConfig.from_settings(self.settings)
 
     def settings_for(self, preset: str) -> RenderSettings:
-        """What this farm renders a job of render preset ``preset`` with."""
+        """What this farm renders a job of render preset ``preset`` with (the preset, this
+        farm's threads, and the operator's ``MATFARM_RENDER_TIMEOUT_S``/``_MEMORY_MB``)."""
         if self.render_settings is not None:
             return self.render_settings
         settings = PRESETS[preset]
-        return settings if self.threads is None else settings.replace(threads=self.threads)
+        if self.threads is not None:
+            settings = settings.replace(threads=self.threads)
+        if self.settings is not None:  # the operator's per-render limits
+            settings = settings.replace(timeout_s=self.settings.render_timeout_s,
+                                        memory_mb=self.settings.render_memory_mb)
+        return settings
 
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
@@ -159,7 +167,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
         factory, options = functools.partial(LibrarySampler, index, spec.library_top), {}
     else:
         factory, options = model_factory(spec.model_choice(), farm.settings or load_settings(),
-                                         farm.gpus)
+                                         farm.gpus, farm.resources)
     t0 = time.monotonic()
     progress("sampler", {"state": "start", "sampler": spec.sampler})
     sampler = farm.make_sampler(factory, options) if farm.make_sampler else factory()

@@ -8,6 +8,8 @@
 | ``MATFARM_MAX_RENDERS`` | recycle a Blender child after this many requests | 500 |
 | ``MATFARM_RECYCLE_RSS_MB`` | recycle a child whose memory passes this (MiB) | 1536 |
 | ``MATFARM_MAX_NODES`` | node-count cap per program | 256 |
+| ``MATFARM_RENDER_TIMEOUT_S`` | the service's limit on one render (seconds) | 120 |
+| ``MATFARM_RENDER_MEMORY_MB`` | the service's limit on one render's memory (MiB) | 4096 |
 | ``MATFARM_VGG19_WEIGHTS`` | VGG19 checkpoint (torchvision ``IMAGENET1K_V1`` format) | hub cache |
 | ``TORCH_HOME`` | torch hub root (``XDG_CACHE_HOME/torch`` if unset) | ``~/.cache/torch`` |
 | ``MATFARM_CLIP_MODEL`` | Hugging Face id of the CLIP model | ``openai/clip-vit-base-patch32`` |
@@ -57,6 +59,10 @@ class Settings:
     """Resident memory (MiB) above which a child is recycled after its request."""
     max_nodes: int = 256
     """Node-count cap per program."""
+    render_timeout_s: float = 120.0
+    """The job service's limit on one render's wall time."""
+    render_memory_mb: int = 4096
+    """The job service's limit on one render's resident memory."""
     vgg19_weights: str | None = None
     """VGG19 checkpoint file; ``None``: the torch hub cache under ``torch_home``."""
     torch_home: str | None = None
@@ -131,6 +137,8 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         max_renders=_int(env, "MATFARM_MAX_RENDERS", 500),
         recycle_rss_mb=float(_int(env, "MATFARM_RECYCLE_RSS_MB", 1536)),
         max_nodes=_int(env, "MATFARM_MAX_NODES", 256),
+        render_timeout_s=float(_at_least(env, "MATFARM_RENDER_TIMEOUT_S", 120, 1)),
+        render_memory_mb=_at_least(env, "MATFARM_RENDER_MEMORY_MB", 4096, 256),
         vgg19_weights=env.get("MATFARM_VGG19_WEIGHTS") or None,
         torch_home=_torch_home(env),
         clip_model=env.get("MATFARM_CLIP_MODEL") or "openai/clip-vit-base-patch32",

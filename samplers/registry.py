@@ -54,9 +54,13 @@ class ModelChoice(msgspec.Struct, frozen=True, kw_only=True):
         return "gpt" if self.sampler == "openai" else "finetuned"
 
 
-def model_factory(choice: ModelChoice, env: Any, gpus: bool) -> tuple[Callable[[], Any],
-                                                                     dict[str, Any]]:
-    """(factory, Ray actor options) for a replica of ``choice`` (``env``: Settings)."""
+def model_factory(choice: ModelChoice, env: Any, gpus: bool,
+                  resources: dict[str, float] | None = None,
+                  ) -> tuple[Callable[[], Any], dict[str, Any]]:
+    """(factory, Ray actor options) for a replica of ``choice`` (``env``: Settings;
+    ``resources``: the cluster's, which decide where GPU replicas may go)."""
+    from matfarm.cluster.resources import gpu_sampler_options
+
     choice.check()
     if choice.sampler == "hf":
         from matfarm.samplers.hf import HFSampler, HFSettings
@@ -66,7 +70,8 @@ def model_factory(choice: ModelChoice, env: Any, gpus: bool) -> tuple[Callable[[
                               prompt=choice.prompt_name, params=choice.params,
                               batch=env.hf_batch, device=device)
         # On CPU the replica shares the cores with the renders (the two mostly alternate).
-        options = {"num_gpus": 1} if device == "cuda" else {"num_cpus": 0}
+        options = gpu_sampler_options(1, resources or {}) if device == "cuda" \
+            else {"num_cpus": 0}
         return functools.partial(HFSampler, settings), options
     if choice.sampler == "vllm":
         from matfarm.samplers.vllm_backend import VLLMSampler, VLLMSettings
@@ -76,7 +81,8 @@ def model_factory(choice: ModelChoice, env: Any, gpus: bool) -> tuple[Callable[[
         settings = VLLMSettings(model=choice.model, adapter=choice.adapter,
                                 prompt=choice.prompt_name, params=choice.params,
                                 tensor_parallel=env.vllm_tensor_parallel)
-        return functools.partial(VLLMSampler, settings), {"num_gpus": env.vllm_tensor_parallel}
+        return functools.partial(VLLMSampler, settings), gpu_sampler_options(
+            env.vllm_tensor_parallel, resources or {})
     from matfarm.samplers.openai_api import OpenAISampler, OpenAISettings
 
     if not env.openai_base_url:

@@ -42,14 +42,15 @@ def _wait_port(port: int, proc: subprocess.Popen, timeout: float = 60.0) -> None
 class Service:
     """A running service and a client for it."""
 
-    def __init__(self, root: Path) -> None:
+    def __init__(self, root: Path, env: dict[str, str] | None = None) -> None:
+        """Start the processes; ``env`` adds to (or overrides) their environment."""
         self.root = root
         self.redis_port, self.api_port = _free_port(), _free_port()
         self.url = f"http://127.0.0.1:{self.api_port}"
         self.env = {**os.environ, "MATFARM_REDIS_URL": f"redis://127.0.0.1:{self.redis_port}/0",
                     "MATFARM_DATA_DIR": str(root / "data"),
                     "MATFARM_RECLAIM_MS": "3000",
-                    "PYTHONUNBUFFERED": "1"}
+                    "PYTHONUNBUFFERED": "1", **(env or {})}
         self.redis = self.api = self.runner = None
         self.start_redis()
         self.api = self._spawn(["serve", "--no-runner", "--port", str(self.api_port)], "api")

@@ -167,7 +167,8 @@ def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, 
     pool = RayRenderPool(workers, wsettings, render_threads=max(1, threads or 1))
     return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, render,
                 make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=env,
-                gpus=info.resources.get("GPU", 0) > 0), disconnect if info.started else None
+                gpus=info.resources.get("GPU", 0) > 0, resources=info.resources), \
+        disconnect if info.started else None
 
 
 def run(args: argparse.Namespace) -> int:

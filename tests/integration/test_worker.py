@@ -15,6 +15,7 @@ from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.builders import flat_principled_program, noise_program, program, uniform_program
 from tests.conftest import FAST, FULL, request
+from tests.native_crash import MARKER, launcher
 
 pytestmark = pytest.mark.blender
 
@@ -109,6 +110,18 @@ def test_killed_worker_is_a_crash_and_recovers():
         assert "SIGKILL" in res.reason
         again = sup.render(request(noise_program()))
         assert again.jpeg_bytes > 0 and again.worker_pid != pid
+
+
+def test_blender_crashing_in_native_code_mid_render_is_a_crash_and_recovers(tmp_path):
+    # The child runs through tests/native_crash.py: a SIGSEGV inside bpy.ops.render.render.
+    settings = WorkerSettings(render=FAST, python=str(launcher(tmp_path)))
+    with Supervisor(settings) as sup:
+        before = sup.render(request(noise_program()))
+        crashed = sup.render(request(noise_program() + f"\n# {MARKER}\n"))
+        assert crashed.error_kind == "crash" and "SIGSEGV" in crashed.reason, crashed.reason
+        again = sup.render(request(noise_program()))
+        assert again.jpeg == before.jpeg and again.worker_pid != before.worker_pid
+        assert sup.starts == 2
 
 
 def test_worker_is_recycled_after_max_renders():

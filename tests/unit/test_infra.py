@@ -192,6 +192,22 @@ def test_custom_resources_are_the_ones_cluster_resources_names():
     assert not advertised["head"].get(resources.BLENDER_SLOT), "the head image has no bpy"
 
 
+def test_gpu_sampler_replicas_go_to_the_sampler_gpu_nodes_where_there_are_some():
+    from matfarm.jobs.models import ModelChoice
+    from matfarm.samplers.registry import model_factory
+    from matfarm.settings import load_settings
+
+    env = load_settings({"MATFARM_VLLM_TP": "2"})
+    cluster = {"GPU": 6.0, resources.SAMPLER_GPU: 4.0}  # 2 of the GPUs are render nodes'
+    _, opts = model_factory(ModelChoice(sampler="vllm", model="m"), env, True, cluster)
+    assert opts == {"num_gpus": 2, "resources": {resources.SAMPLER_GPU: 2}}
+    _, opts = model_factory(ModelChoice(sampler="hf", model="m"), env, True, cluster)
+    assert opts == {"num_gpus": 1, "resources": {resources.SAMPLER_GPU: 1}}
+    # One machine (embedded Ray): no sampler slots advertised, any GPU will do.
+    _, opts = model_factory(ModelChoice(sampler="vllm", model="m"), env, True, {"GPU": 1.0})
+    assert opts == {"num_gpus": 2}
+
+
 def test_sampler_group_asks_for_the_gpus_it_advertises():
     group = _groups()["sampler-gpu"]
     gpus = int(group["rayStartParams"]["num-gpus"])
