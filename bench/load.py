@@ -133,7 +133,7 @@ def run_load(svc, args) -> dict:
     t_start = time.monotonic()
     with cf.ThreadPoolExecutor(args.clients + args.pollers + 1) as pool:
         pollers = [pool.submit(poll) for _ in range(args.pollers)]
-        pollers.append(pool.submit(sample_memory, memory, t_start, stop))
+        pollers.append(pool.submit(sample_memory, memory, t_start, stop, svc.runner.pid))
         list(pool.map(submit, range(args.jobs)))
         t_submitted = time.monotonic()
         wait_all(svc, ids, ended, args.jobs, args.timeout)
@@ -150,14 +150,24 @@ def run_load(svc, args) -> dict:
             "status_latency_s": percentiles(status_s), **losses(svc, ids, ended, args.jobs)}
 
 
-def child_rss() -> dict[int, float]:
-    """Resident memory (MiB) of every render worker's Blender child, by pid, from /proc."""
+def _parent(pid: int) -> int:
+    return int(Path(f"/proc/{pid}/stat").read_text().rsplit(") ", 1)[1].split()[1])
+
+
+def child_rss(ancestor: int) -> dict[int, float]:
+    """Resident memory (MiB) of the render workers' Blender children below process
+    ``ancestor`` (the runner), by pid, from /proc; other Blender processes are left out."""
     out = {}
     for entry in Path("/proc").iterdir():
         if not entry.name.isdigit():
             continue
         try:
             if CHILD not in (entry / "cmdline").read_bytes().decode(errors="replace"):
+                continue
+            parent = _parent(int(entry.name))
+            while parent > 1 and parent != ancestor:
+                parent = _parent(parent)
+            if parent != ancestor:
                 continue
             for line in (entry / "status").read_text().splitlines():
                 if line.startswith("VmRSS:"):
@@ -168,11 +178,12 @@ def child_rss() -> dict[int, float]:
 
 
 def sample_memory(memory: dict[int, list[tuple[float, float]]], t_start: float,
-                  stop: threading.Event, every_s: float = 10.0) -> None:
-    """Append (seconds since start, RSS MiB) per child every ``every_s`` until ``stop``."""
+                  stop: threading.Event, runner: int, every_s: float = 10.0) -> None:
+    """Append (seconds since start, RSS MiB) per child of ``runner`` every ``every_s`` until
+    ``stop``."""
     while not stop.wait(every_s):
         now = time.monotonic() - t_start
-        for pid, rss in child_rss().items():
+        for pid, rss in child_rss(runner).items():
             memory.setdefault(pid, []).append((now, rss))
 
 

@@ -5,6 +5,7 @@ Cycles through the 3.3 corpus (and the hostile corpus's contained attacks, if --
 child without recycling and reports the child's RSS after each request, then the drift.
 
     .venv/bin/python bench/worker_memory.py [--renders 500] [--samples 1] [--resolution 512]
+        [--minutes M]   # a soak: stop after M minutes of rendering (or --renders, if sooner)
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ def main() -> None:
     ap.add_argument("--renders", type=int, default=500)
     ap.add_argument("--samples", type=int, default=1)
     ap.add_argument("--resolution", type=int, default=512)
+    ap.add_argument("--minutes", type=float, default=None)
     args = ap.parse_args()
     settings = RenderSettings(samples=args.samples, resolution=args.resolution)
     progs = [p.read_text() for p in sorted((ROOT / "tests/corpus/compat33").glob("*.py"))]
@@ -37,6 +39,8 @@ def main() -> None:
     with Supervisor(WorkerSettings(render=settings, max_renders=10**9,
                                    recycle_rss_mb=10**9)) as sup:
         for i in range(args.renders):
+            if args.minutes is not None and time.perf_counter() - t0 > 60 * args.minutes:
+                break
             res = sup.render(RenderRequest(request_id=uuid.uuid4().hex,
                                            source=progs[i % len(progs)], settings=settings))
             rss.append(res.rss_mb)
@@ -49,7 +53,7 @@ def main() -> None:
         "resolution": args.resolution, "child_starts": starts,
         "rss_first_window_mb": sum(rss[window:2 * window]) / window,
         "rss_last_window_mb": sum(rss[-window:]) / window, "rss_max_mb": max(rss),
-        "wall_s": time.perf_counter() - t0}))
+        "wall_s": time.perf_counter() - t0, "minutes_limit": args.minutes}))
 
 
 if __name__ == "__main__":
