@@ -38,8 +38,6 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
 TINY = {"n": 1, "k": 1, "mcmc_iters": 0, "preset": "draft"}
-CHILD = "matfarm.workers.child"
-"""What a render worker's Blender child has on its command line."""
 
 
 def percentiles(values: list[float]) -> dict[str, float]:
@@ -150,40 +148,15 @@ def run_load(svc, args) -> dict:
             "status_latency_s": percentiles(status_s), **losses(svc, ids, ended, args.jobs)}
 
 
-def _parent(pid: int) -> int:
-    return int(Path(f"/proc/{pid}/stat").read_text().rsplit(") ", 1)[1].split()[1])
-
-
-def child_rss(ancestor: int) -> dict[int, float]:
-    """Resident memory (MiB) of the render workers' Blender children below process
-    ``ancestor`` (the runner), by pid, from /proc; other Blender processes are left out."""
-    out = {}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            if CHILD not in (entry / "cmdline").read_bytes().decode(errors="replace"):
-                continue
-            parent = _parent(int(entry.name))
-            while parent > 1 and parent != ancestor:
-                parent = _parent(parent)
-            if parent != ancestor:
-                continue
-            for line in (entry / "status").read_text().splitlines():
-                if line.startswith("VmRSS:"):
-                    out[int(entry.name)] = int(line.split()[1]) / 1024
-        except OSError:
-            continue  # gone meanwhile
-    return out
-
-
 def sample_memory(memory: dict[int, list[tuple[float, float]]], t_start: float,
                   stop: threading.Event, runner: int, every_s: float = 10.0) -> None:
     """Append (seconds since start, RSS MiB) per child of ``runner`` every ``every_s`` until
     ``stop``."""
+    from tests.procs import blender_children
+
     while not stop.wait(every_s):
         now = time.monotonic() - t_start
-        for pid, rss in child_rss(runner).items():
+        for pid, rss in blender_children(runner).items():
             memory.setdefault(pid, []).append((now, rss))
 
 

@@ -300,8 +300,7 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
                               retry_failed, stage="library")
     summary = finish(out, ledger, spec)
     return {**summary, "items": outcome.total, "total": outcome.total, "done": outcome.done,
-            "failed": outcome.failed,
-            "resumed": outcome.resumed}
+            "failed": outcome.failed, "resumed": outcome.resumed}
 
 
 async def _prime_library(share: FarmShare, farm: Farm) -> None:

@@ -492,8 +492,7 @@ def _summary(items: list[Item], ledger: Ledger, spec: AugmentSpec, counter: Toke
             rejected[k] = rejected.get(k, 0) + v
     strip = {"item", "state", "files"}
     return {"materials": len(items), "total": len(items), "done": len(done),
-            "failed": len(failed),
-            "resumed": resumed, "originals": len(done),
+            "failed": len(failed), "resumed": resumed, "originals": len(done),
             "variations": sum(e["variants"] for e in done.values()),
             "trials": sum(e["trials"] for e in done.values()),
             "aborted_early": sum(1 for e in done.values() if e["aborted_early"]),

@@ -340,8 +340,7 @@ async def evaluate(dataset: Path, spec: EvalSpec, farm: Farm, out: Path,
     t0 = time.monotonic()
     outcome = await run_items(ev.work(), ledger, parallel, progress, retry_failed, "eval")
     summary = {"items": len(items), "runs": outcome.total, "total": outcome.total,
-               "done": outcome.done,
-               "failed": outcome.failed, "resumed": outcome.resumed,
+               "done": outcome.done, "failed": outcome.failed, "resumed": outcome.resumed,
                "wall_s": time.monotonic() - t0, "workers": farm.pool.size,
                "parallel": parallel, "unavailable_metrics": ev.unavailable}
     write_reports(out, spec, items, ledger, summary)

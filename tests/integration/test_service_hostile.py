@@ -17,12 +17,12 @@ import json
 import os
 import re
 import shutil
-from pathlib import Path
 
 import pytest
 
 from tests.conftest import HOSTILE
 from tests.native_crash import MARKER, launcher
+from tests.procs import blender_children
 from tests.service import ROOT, Service
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
@@ -43,30 +43,6 @@ def hostile_service(tmp_path_factory):
                              "MATFARM_RENDER_MEMORY_MB": "1536"})
     yield svc
     svc.close()
-
-
-def _stat(pid: int) -> tuple[str, int]:
-    """(state, parent pid) of a process."""
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(") ", 1)[1].split()
-    return fields[0], int(fields[1])
-
-
-def _blender_children(ancestor: int) -> list[int]:
-    """Pids of live render-worker Blender children below process ``ancestor``."""
-    pids = []
-    for entry in Path("/proc").iterdir():
-        try:
-            if not entry.name.isdigit() or "matfarm.workers.child" not in (
-                    entry / "cmdline").read_bytes().decode(errors="replace"):
-                continue
-            state, parent = _stat(int(entry.name))
-            while parent > 1 and parent != ancestor:
-                parent = _stat(parent)[1]
-            if state != "Z" and parent == ancestor:
-                pids.append(int(entry.name))
-        except OSError:
-            continue
-    return pids
 
 
 def _expectation(text: str) -> str:
@@ -124,6 +100,6 @@ def test_the_hostile_corpus_and_a_native_crash_through_the_api(hostile_service):
 
     cluster = svc.request("GET", "/v1/cluster", svc.token(role="operator", name="op")).json()
     workers = sum(r["workers"] for r in cluster["runners"])
-    assert workers == 1 and len(_blender_children(svc.runner.pid)) == workers, cluster
+    assert workers == 1 and len(blender_children(svc.runner.pid)) == workers, cluster
     job = svc.submit(token, EXAMPLE, QUICK)
     assert svc.wait(token, job, timeout=600)["state"] == "done", svc.logs()

@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The render workers' Blender children of one process tree, read from /proc (Linux)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+CHILD = "matfarm.workers.child"
+"""What a render worker's Blender child has on its command line."""
+
+
+def _stat(pid: int) -> tuple[str, int]:
+    """(state, parent pid) of a process."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(") ", 1)[1].split()
+    return fields[0], int(fields[1])
+
+
+def blender_children(ancestor: int) -> dict[int, float]:
+    """Resident memory (MiB) by pid of every live Blender child below process ``ancestor``
+    (a runner, a test); Blender processes of other trees are left out."""
+    out = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            if CHILD not in (entry / "cmdline").read_bytes().decode(errors="replace"):
+                continue
+            state, parent = _stat(int(entry.name))
+            while parent > 1 and parent != ancestor:
+                parent = _stat(parent)[1]
+            if state == "Z" or parent != ancestor:
+                continue
+            for line in (entry / "status").read_text().splitlines():
+                if line.startswith("VmRSS:"):
+                    out[int(entry.name)] = int(line.split()[1]) / 1024
+        except OSError:
+            continue  # gone meanwhile
+    return out
