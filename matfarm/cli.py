@@ -22,6 +22,7 @@ from matfarm.commands import serve as serve_cmd
 from matfarm.commands import submit as submit_cmd
 from matfarm.commands import token as token_cmd
 from matfarm.commands import transpile as transpile_cmd
+from matfarm.errors import ConfigError
 
 COMMANDS = {"render": render_cmd, "transpile": transpile_cmd, "params": params_cmd,
             "mutate": mutate_cmd, "score": score_cmd, "run": run_cmd, "model": model_cmd,
@@ -47,7 +48,11 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
-    return COMMANDS[args.command].run(args)
+    try:
+        return COMMANDS[args.command].run(args)
+    except ConfigError as err:  # a bad MATFARM_* setting: one clear line, not a traceback
+        sys.stderr.write(f"matfarm {args.command}: {err}\n")
+        return 2
 
 
 if __name__ == "__main__":

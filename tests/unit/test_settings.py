@@ -46,3 +46,12 @@ def test_defaults_and_bad_values():
         load_settings({"MATFARM_RENDER_TIMEOUT_S": "0"})
     with pytest.raises(ConfigError, match="MATFARM_RENDER_MEMORY_MB"):
         load_settings({"MATFARM_RENDER_MEMORY_MB": "12"})
+
+
+def test_a_bad_setting_is_one_clear_line_and_exit_code_2(monkeypatch, capsys):
+    from matfarm.cli import main
+
+    monkeypatch.setenv("MATFARM_RENDER_TIMEOUT_S", "0")
+    assert main(["runner"]) == 2
+    assert capsys.readouterr().err == \
+        "matfarm runner: MATFARM_RENDER_TIMEOUT_S must be at least 1, got 0\n"
