@@ -8,18 +8,19 @@ Stages, each run the same way by every approach (same candidates, same proposals
 
 Approaches:
 
-* ``paper``: one fresh Python+bpy process per render (studio built, program run, rendered),
-  sequential; MCMC adds the paper's other launches: one per proposal for parameter sampling
-  (``sample_params.py``: a process that builds the scene and runs the program) and one per
-  accepted proposal for re-analysis (``analyze.py``);
-* ``farm-1``: a Ray pool with one persistent worker (all cores), B = 1;
-* ``farm-2``: two workers, B = 1 (MCMC) - the paper's loop cannot use them;
-* ``farm-2-b2``: two workers, B = 2 (two proposals per step; equal budget of proposals).
+* ``paper``: one fresh Python+bpy process per render (studio built, program run, rendered with
+  every core), sequential; MCMC adds the paper's other launches: one per proposal for
+  parameter sampling (``sample_params.py``: a process that builds the scene and runs the
+  program) and one per accepted proposal for re-analysis (``analyze.py``);
+* ``farm-1``: a Ray pool with one persistent worker rendering with every core, B = 1;
+* ``farm-1x1``: one persistent worker with one render thread (one render slot), sampling only:
+  the reference for the pool's scaling;
+* ``farm-2x1``: one worker per core with one render thread each, sampling only;
+* ``farm-2x1-b2``: the same pool, B = workers proposals per MCMC step (equal budget).
 
-Every worker renders with all cores (``threads`` 0): a Cycles render pinned to one thread keeps
-a second core busy waiting (19.4 CPU-s for a 9.8 s render here), which makes two 1-thread
-workers slower than one (measured: 0.098 against 0.105 renders/s; all-core: 0.206 against
-0.209).
+Workers with one thread each scale because each child's Blender task pool is sized for its
+threads (``workers/child.py``); before that, a 1-thread render kept a second core spinning and
+two such workers were no faster than one.
 
 Prints one JSON line per (stage, approach) and a summary with the ratios.
 
@@ -165,14 +166,16 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
     spec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, seed=1)
     rows, start = {}, None
     # farm-1 first: its candidates carry graphs, and every approach refines that same start
-    approaches = [("farm-1", 1, 1, 0), ("paper", None, 1, 0), ("farm-2", 2, 1, 0),
-                  ("farm-2-b2", 2, 2, 0)]
-    for name, workers, batch, threads in approaches:
+    approaches = [("farm-1", 1, 1, 0, True), ("paper", None, 1, 0, True),
+                  ("farm-1x1", 1, 1, 1, False), (f"farm-{cpus}x1", cpus, 1, 1, False),
+                  (f"farm-{cpus}x1-b{cpus}", cpus, cpus, 1, True)]
+    for name, workers, batch, threads, mcmc in approaches:
         settings = base.replace(threads=threads)
         if workers is None:
             pools = (FreshProcessPool(settings), FreshProcessPool(settings, extra=1))
         else:
-            pool = RayRenderPool(workers, WorkerSettings(render=settings), render_threads=1)
+            pool = RayRenderPool(workers, WorkerSettings(render=settings),
+                                 render_threads=max(threads, 1))
             pools = (pool, pool)
         samp, samp_s = asyncio.run(_sampling(pools[0], sampler, spec, target, scorer, settings))
         if start is None:
@@ -183,7 +186,7 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
                "workers": workers or 1}
         print(json.dumps(row), flush=True)  # noqa: T201
         rows[("sampling", name)] = row
-        if chosen is not None and chosen.result.graph is not None:
+        if mcmc and chosen is not None and chosen.result.graph is not None:
             mspec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, mcmc_batch=batch, seed=1)
             ref, mc_s = asyncio.run(_mcmc(pools[1], mspec, chosen.result.graph,
                                           chosen.record.loss, scorer, settings))
@@ -203,32 +206,34 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
         for p in set(pools):
             p.close()
     disconnect()
-    summary = _summary(rows)
+    summary = _summary(rows, cpus)
     print(json.dumps({"summary": summary, "cpus": cpus, "samples": args.samples,  # noqa: T201
                       "n": args.n, "iters": args.iters}), flush=True)
 
 
-def _summary(rows: dict) -> dict:
+def _summary(rows: dict, cpus: int) -> dict:
     """Ratios between the approaches."""
+    wall = {key: row["wall_s"] for key, row in rows.items()}
+    many, batched = f"farm-{cpus}x1", f"farm-{cpus}x1-b{cpus}"
     summary = {}
     for stage in ("sampling", "mcmc"):
-        paper = rows.get((stage, "paper"), {}).get("wall_s")
-        for name in ("farm-1", "farm-2", "farm-2-b2"):
-            if paper and (stage, name) in rows:
-                summary[f"{stage}_paper_over_{name}"] = paper / rows[(stage, name)]["wall_s"]
-    if ("sampling", "farm-2") in rows and ("sampling", "farm-1") in rows:
-        summary["sampling_2_workers_speedup"] = (rows[("sampling", "farm-1")]["wall_s"]
-                                                 / rows[("sampling", "farm-2")]["wall_s"])
-    if ("mcmc", "farm-2-b2") in rows and ("mcmc", "farm-1") in rows:
-        summary["mcmc_b2_speedup_over_farm1"] = (rows[("mcmc", "farm-1")]["wall_s"]
-                                                 / rows[("mcmc", "farm-2-b2")]["wall_s"])
+        for name in ("farm-1", "farm-1x1", many, batched):
+            if (stage, "paper") in wall and (stage, name) in wall:
+                summary[f"{stage}_paper_over_{name}"] = wall[stage, "paper"] / wall[stage, name]
     try:
-        e2e_paper = rows[("sampling", "paper")]["wall_s"] + rows[("mcmc", "paper")]["wall_s"]
-        e2e_farm = rows[("sampling", "farm-2")]["wall_s"] + rows[("mcmc", "farm-2-b2")]["wall_s"]
-        summary["end_to_end_paper_over_farm2_b2"] = e2e_paper / e2e_farm
-        s2 = rows[("sampling", "farm-2")]
+        summary[f"sampling_{cpus}x1_over_1x1"] = wall["sampling", "farm-1x1"] / wall[
+            "sampling", many]
+        summary[f"sampling_{cpus}x1_over_1_all_cores"] = wall["sampling", "farm-1"] / wall[
+            "sampling", many]
+        summary[f"mcmc_b{cpus}_over_farm1_b1"] = wall["mcmc", "farm-1"] / wall["mcmc", batched]
+        paper = wall["sampling", "paper"] + wall["mcmc", "paper"]
+        summary["end_to_end_paper_over_farm1"] = paper / (
+            wall["sampling", "farm-1"] + wall["mcmc", "farm-1"])
+        summary[f"end_to_end_paper_over_farm_{cpus}x1_b{cpus}"] = paper / (
+            wall["sampling", many] + wall["mcmc", batched])
+        s2 = rows["sampling", many]
         summary["sampling_overlap_wall_over_max_part"] = s2["wall_s"] / max(
-            s2["sampler_s"], s2["render_s_sum"] / 2)
+            s2["sampler_s"], s2["render_s_sum"] / cpus)
     except KeyError:
         pass
     return summary

@@ -23,11 +23,12 @@ THREADS_PER_WORKER = 4
 
 
 def worker_plan(cpus: int, workers: int | None = None) -> tuple[int, int]:
-    """(render workers, render threads per worker; 0 = every core) for ``cpus`` cores.
+    """(render workers, render threads per worker) for ``cpus`` cores: the cores shared out
+    between the workers, at least one thread each.
 
-    A 1-thread Cycles render keeps a second core busy waiting (BENCHMARKS.md), so a worker
-    that would get one core renders with every core instead.
+    Each worker's Blender task pool is sized for its threads (``workers/child.py``), so W
+    one-thread workers on W cores render W programs at a time (BENCHMARKS.md, "Render-pool
+    scaling").
     """
     workers = workers or max(1, cpus // THREADS_PER_WORKER)
-    threads = cpus // workers if cpus // workers >= 2 else 0
-    return workers, threads
+    return workers, max(1, cpus // workers)

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 CHILD = "matfarm.workers.child"
@@ -36,3 +37,9 @@ def blender_children(ancestor: int) -> dict[int, float]:
         except OSError:
             continue  # gone meanwhile
     return out
+
+
+def cpu_seconds(pid: int) -> float:
+    """CPU time (user + system, every thread that ever ran) of process ``pid`` so far."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(") ", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")

@@ -26,6 +26,25 @@ def _limit_resources(address_space_mb: int) -> None:
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
 
+def _pin(cpus: int) -> set[int] | None:
+    """Restrict this process to ``cpus`` of its allowed CPUs while Blender starts (0: leave it);
+    returns the full set to widen back to afterwards.
+
+    Blender sizes its task pool (oneTBB) from the CPUs it may run on when bpy is imported. A
+    1-thread Cycles render in a pool sized for every core keeps one idle pool thread spinning
+    in ``sched_yield`` on another core for the whole render (BENCHMARKS.md, "Render-pool
+    scaling"), so two 1-thread workers on two cores were no faster than one.
+    Started on ``cpus`` CPUs, the pool has room for exactly the render threads; widening the
+    affinity afterwards lets the kernel place those threads anywhere, so workers sharing a node
+    need no core assignment between them.
+    """
+    allowed = os.sched_getaffinity(0)
+    if cpus <= 0 or cpus >= len(allowed):
+        return None
+    os.sched_setaffinity(0, sorted(allowed)[:cpus])
+    return allowed
+
+
 def main(argv: list[str] | None = None) -> int:
     """Serve requests until Shutdown or end of input."""
     parser = argparse.ArgumentParser(prog="matfarm.workers.child")
@@ -36,11 +55,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--groups", default=None)
     parser.add_argument("--max-nodes", type=int, default=256)
     parser.add_argument("--address-space-mb", type=int, default=0)
+    parser.add_argument("--pool-cpus", type=int, default=0,
+                        help="size Blender's task pool for this many render threads (0: all)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     _limit_resources(args.address_space_mb)
     workdir = Path(args.workdir)
     os.chdir(workdir)
+    widen = _pin(args.pool_cpus)
 
     from matfarm.workers import protocol
     from matfarm.workers.studio import RenderSettings
@@ -49,6 +71,8 @@ def main(argv: list[str] | None = None) -> int:
     settings = msgspec.json.decode(args.settings, type=RenderSettings)
     worker = BlenderWorker(settings, workdir, group_library=args.groups,
                            max_nodes=args.max_nodes)
+    if widen:
+        os.sched_setaffinity(0, widen)
     rx = os.fdopen(args.in_fd, "rb", buffering=0)
     tx = os.fdopen(args.out_fd, "wb")
     version = ".".join(str(v) for v in worker.bpy.app.version)

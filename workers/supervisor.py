@@ -67,6 +67,14 @@ class WorkerSettings:
                    max_renders=env.max_renders, recycle_rss_mb=env.recycle_rss_mb)
 
 
+def pool_cpus(render: RenderSettings) -> int:
+    """CPUs a child rendering with ``render`` should size Blender's task pool for
+    (``workers/child.py``): the render threads of a CPU Cycles render that uses fewer than
+    every CPU this process may use, else 0 (all of them)."""
+    threads = render.threads if render.engine == "cycles" and render.device == "cpu" else 0
+    return threads if 0 < threads < len(os.sched_getaffinity(0)) else 0
+
+
 class Supervisor:
     """One supervised Blender child; ``render`` is the whole interface."""
 
@@ -81,6 +89,8 @@ class Supervisor:
         self.served_by_child = 0
         self.starts = 0
         self.last_ready: protocol.Ready | None = None
+        self.pool_cpus = pool_cpus(self.settings.render)
+        """CPUs the current (or next) child's task pool is sized for (0: all it may use)."""
 
     # -- lifecycle ---------------------------------------------------------------------------
     def start(self) -> protocol.Ready:
@@ -96,7 +106,8 @@ class Supervisor:
                "--out-fd", str(res_w), "--workdir", str(self.workdir),
                "--settings", msgspec.json.encode(s.render).decode(),
                "--max-nodes", str(s.max_nodes),
-               "--address-space-mb", str(s.address_space_mb if cpu_only else 0)]
+               "--address-space-mb", str(s.address_space_mb if cpu_only else 0),
+               "--pool-cpus", str(self.pool_cpus)]
         if s.group_library:
             cmd += ["--groups", str(s.group_library)]
         log_path = self.workdir / "child.log"
@@ -155,6 +166,9 @@ class Supervisor:
     def render(self, req: RenderRequest) -> RenderResult:
         """Serve ``req`` in the child; timeouts and crashes come back as results."""
         self._aborted = False
+        if pool_cpus(req.settings) != self.pool_cpus:
+            self.recycle()  # a child's task pool keeps the size it started with
+            self.pool_cpus = pool_cpus(req.settings)
         try:
             self.start()
         except WorkerError as err:  # aborted while starting, or Blender would not start

@@ -164,7 +164,7 @@ def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, 
     from matfarm.actors.sampler import SamplerPool
 
     replicas = args.sampler_replicas or env.sampler_replicas
-    pool = RayRenderPool(workers, wsettings, render_threads=max(1, threads or 1))
+    pool = RayRenderPool(workers, wsettings, render_threads=threads)
     return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, render,
                 make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=env,
                 gpus=info.resources.get("GPU", 0) > 0, resources=info.resources), \

@@ -16,6 +16,7 @@ from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.builders import flat_principled_program, noise_program, program, uniform_program
 from tests.conftest import FAST, FULL, request
 from tests.native_crash import MARKER, launcher
+from tests.procs import cpu_seconds
 
 pytestmark = pytest.mark.blender
 
@@ -129,6 +130,23 @@ def test_worker_is_recycled_after_max_renders():
         pids = [sup.render(request(noise_program())).worker_pid for _ in range(5)]
         assert pids[0] == pids[1] != pids[2] == pids[3] != pids[4]
         assert sup.starts == 3
+
+
+@pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="needs two CPUs")
+def test_one_thread_worker_renders_on_one_core_and_a_new_thread_count_restarts_it():
+    # Blender's task pool used to be sized for every core: a 1-thread render then kept an idle
+    # pool thread spinning on a second core (two cores of CPU time per render second).
+    one = FAST.replace(resolution=256, samples=16, threads=1)
+    with Supervisor(WorkerSettings(render=one)) as sup:
+        sup.render(request(noise_program(), one))
+        pid = sup.pid
+        cpu, start = cpu_seconds(pid), time.perf_counter()
+        res = sup.render(request(noise_program(), one))
+        wall, cpu = time.perf_counter() - start, cpu_seconds(pid) - cpu
+        assert res.worker_pid == pid and res.render_s > 0.5, res.render_s
+        assert cpu < 1.3 * wall, f"{cpu:.2f} CPU-s in {wall:.2f} s"
+        every = sup.render(request(noise_program(), one.replace(threads=0)))
+        assert every.jpeg == res.jpeg and every.worker_pid != pid and sup.starts == 2
 
 
 def test_render_settings_apply_per_request(supervisor):

@@ -192,6 +192,14 @@ def test_custom_resources_are_the_ones_cluster_resources_names():
     assert not advertised["head"].get(resources.BLENDER_SLOT), "the head image has no bpy"
 
 
+def test_worker_plan_shares_the_cores_out_between_the_workers():
+    assert resources.worker_plan(2) == (1, 2)
+    assert resources.worker_plan(2, 2) == (2, 1)  # one render slot per core
+    assert resources.worker_plan(16) == (4, 4)
+    assert resources.worker_plan(16, 3) == (3, 5)
+    assert resources.worker_plan(2, 4) == (4, 1)  # more workers than cores: one thread each
+
+
 def test_gpu_sampler_replicas_go_to_the_sampler_gpu_nodes_where_there_are_some():
     from matfarm.jobs.models import ModelChoice
     from matfarm.samplers.registry import model_factory
