@@ -152,6 +152,8 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
     ap.add_argument("--iters", type=int, default=16)
     ap.add_argument("--samples", type=int, default=8)
     ap.add_argument("--image", type=Path, default=ROOT / "examples/images/brick_variant.jpg")
+    ap.add_argument("--approaches", default=None,
+                    help="comma-separated subset to run (default: all); --iters 0: no MCMC")
     args = ap.parse_args()
     cpus = os.cpu_count() or 1
     target = prepare_input(args.image)
@@ -169,6 +171,8 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
     approaches = [("farm-1", 1, 1, 0, True), ("paper", None, 1, 0, True),
                   ("farm-1x1", 1, 1, 1, False), (f"farm-{cpus}x1", cpus, 1, 1, False),
                   (f"farm-{cpus}x1-b{cpus}", cpus, cpus, 1, True)]
+    if args.approaches:
+        approaches = [a for a in approaches if a[0] in args.approaches.split(",")]
     for name, workers, batch, threads, mcmc in approaches:
         settings = base.replace(threads=threads)
         if workers is None:
@@ -186,7 +190,7 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
                "workers": workers or 1}
         print(json.dumps(row), flush=True)  # noqa: T201
         rows[("sampling", name)] = row
-        if mcmc and chosen is not None and chosen.result.graph is not None:
+        if mcmc and args.iters and chosen is not None and chosen.result.graph is not None:
             mspec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, mcmc_batch=batch, seed=1)
             ref, mc_s = asyncio.run(_mcmc(pools[1], mspec, chosen.result.graph,
                                           chosen.record.loss, scorer, settings))

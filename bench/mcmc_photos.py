@@ -45,7 +45,7 @@ def main() -> None:
     args = ap.parse_args()
     cpus = os.cpu_count() or 1
     connect(ClusterSettings(num_cpus=cpus, render_slots=cpus))
-    settings = RenderSettings()  # every core (see bench/farm.py on 1-thread renders)
+    settings = RenderSettings()  # every core: with B = 1 one such worker is fastest (BENCHMARKS)
     cache = Path(tempfile.gettempdir()) / "matfarm-bench-cache"
     improvements = []
     for photo in args.photos:

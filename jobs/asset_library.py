@@ -294,7 +294,7 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
                farm.settings.tokenizer if farm.settings is not None else None)
     todo = [p for p in planned if not ledger.finished(p.item.id, retry_failed)]
     if spec.job.sampler == "library" and any(p.kind == "image" for p in todo):
-        await _prime_library(share, farm)
+        await _prime_library(share, farm, ctx.settings.threads)
     works = [(p.item.id, _work(ctx, p)) for p in planned]
     outcome = await run_items(works, ledger, parallel or max(1, 2 * farm.pool.size), progress,
                               retry_failed, stage="library")
@@ -303,12 +303,12 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
             "failed": outcome.failed, "resumed": outcome.resumed}
 
 
-async def _prime_library(share: FarmShare, farm: Farm) -> None:
+async def _prime_library(share: FarmShare, farm: Farm, threads: int) -> None:
     """Render the library sampler's materials once, before concurrent image items would each
     render them."""
     with share.item("library-index") as f:
         try:
-            await library_renders(f.pool, farm.cache_dir)
+            await library_renders(f.pool, farm.cache_dir, threads)
         except MatfarmError as err:
             log.warning("library renders failed (image items will fail): %s", err)
 

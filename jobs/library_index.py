@@ -30,15 +30,19 @@ RANKING_SETTINGS = RenderSettings(samples=4, resolution=256)
 
 
 def _key(source: str, settings: RenderSettings) -> str:
-    blob = json.dumps([source, settings.to_dict(), GRAPH_SCHEMA_VERSION, TRANSPILER_VERSION],
+    # threads left out: a Cycles render is the same at any thread count (test_worker.py)
+    blob = json.dumps([source, settings.replace(threads=0).to_dict(), GRAPH_SCHEMA_VERSION,
+                       TRANSPILER_VERSION],
                       sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:32]
 
 
-async def library_renders(pool: RenderPool, cache_dir: Path,
+async def library_renders(pool: RenderPool, cache_dir: Path, threads: int = 0,
                           settings: RenderSettings = RANKING_SETTINGS,
                           ) -> list[tuple[str, str, MaterialGraph, bytes]]:
-    """(key, source, graph, jpeg) of every library material, rendering what is not cached."""
+    """(key, source, graph, jpeg) of every library material, rendering what is not cached
+    with ``threads`` render threads (the pool's, so its workers keep their task pools)."""
+    settings = settings.replace(threads=threads)
     cache = cache_dir / "library"
     cache.mkdir(parents=True, exist_ok=True)
     out: dict[str, tuple[str, str, MaterialGraph, bytes]] = {}
@@ -69,9 +73,10 @@ async def library_renders(pool: RenderPool, cache_dir: Path,
     return [out[e.key] for e in entries()]
 
 
-async def build_index(pool: RenderPool, scorer: object, cache_dir: Path) -> LibraryIndex:
+async def build_index(pool: RenderPool, scorer: object, cache_dir: Path,
+                      threads: int = 0) -> LibraryIndex:
     """Rank the library against the scorer's target (ties broken by library order)."""
-    items = await library_renders(pool, cache_dir)
+    items = await library_renders(pool, cache_dir, threads)
     losses = await scorer.losses([jpeg for _, _, _, jpeg in items])
     ranked = sorted(zip(items, losses, strict=True), key=lambda x: x[1])
     return LibraryIndex(metric=scorer.name, entries=tuple(

@@ -162,7 +162,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
     t0 = time.monotonic()
     if spec.sampler == "library":
         progress("library", {"state": "start"})
-        index = await build_index(farm.pool, scorer, farm.cache_dir)
+        index = await build_index(farm.pool, scorer, farm.cache_dir, settings.threads)
         timings["library_index"] = time.monotonic() - t0
         factory, options = functools.partial(LibrarySampler, index, spec.library_top), {}
     else:

@@ -140,7 +140,8 @@ def build_studio_scene(bpy: Any, settings: RenderSettings) -> Any:
     scene.collection.objects.link(light)
 
     world = bpy.data.worlds.new("World")
-    world.use_nodes = True
+    if world.node_tree is None:  # Blender < 5.0 (5.0 deprecates World.use_nodes)
+        world.use_nodes = True
     world.node_tree.nodes["Background"].inputs["Color"].default_value = WORLD_COLOR
     scene.world = world
     apply_render_settings(bpy, scene, settings)

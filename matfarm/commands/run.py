@@ -61,7 +61,8 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--preset", default="default", help="render preset")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=None,
-                   help="render workers (default: one per 4 CPU cores, at least one)")
+                   help="render workers sharing the cores (default: one per 4 CPU cores, at "
+                        "least one); MCMC uses several with --mcmc-batch/--mcmc-chains > 1")
     p.add_argument("--library-top", type=int, default=5,
                    help="library sampler: nearest materials to vary")
     p.add_argument("--local", action="store_true", help="no Ray: workers in this process")
