@@ -45,6 +45,16 @@ def _pin(cpus: int) -> set[int] | None:
     return allowed
 
 
+def _widen(cpus: set[int]) -> None:
+    """Let every thread of this process run on ``cpus`` again: threads started while pinned
+    (the task pool's among them) kept the narrow mask, and affinity is per thread."""
+    for task in Path("/proc/self/task").iterdir():
+        try:
+            os.sched_setaffinity(int(task.name), cpus)
+        except OSError:
+            continue  # the thread ended meanwhile
+
+
 def main(argv: list[str] | None = None) -> int:
     """Serve requests until Shutdown or end of input."""
     parser = argparse.ArgumentParser(prog="matfarm.workers.child")
@@ -72,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
     worker = BlenderWorker(settings, workdir, group_library=args.groups,
                            max_nodes=args.max_nodes)
     if widen:
-        os.sched_setaffinity(0, widen)
+        _widen(widen)
     rx = os.fdopen(args.in_fd, "rb", buffering=0)
     tx = os.fdopen(args.out_fd, "wb")
     version = ".".join(str(v) for v in worker.bpy.app.version)

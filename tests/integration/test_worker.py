@@ -145,6 +145,9 @@ def test_one_thread_worker_renders_on_one_core_and_a_new_thread_count_restarts_i
         wall, cpu = time.perf_counter() - start, cpu_seconds(pid) - cpu
         assert res.worker_pid == pid and res.render_s > 0.5, res.render_s
         assert cpu < 1.3 * wall, f"{cpu:.2f} CPU-s in {wall:.2f} s"
+        # started on one CPU, then every thread may run anywhere again
+        masks = {t: os.sched_getaffinity(int(t)) for t in os.listdir(f"/proc/{pid}/task")}
+        assert all(m == os.sched_getaffinity(0) for m in masks.values()), masks
         every = sup.render(request(noise_program(), one.replace(threads=0)))
         assert every.jpeg == res.jpeg and every.worker_pid != pid and sup.starts == 2
 
