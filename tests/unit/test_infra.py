@@ -591,3 +591,19 @@ def test_deploy_doc_names_only_files_that_exist():
     assert any(p.startswith("infra/k8s/") for p in paths)
     for rel in paths:
         assert (ROOT / rel).exists(), f"docs/deploy.md names {rel}, which does not exist"
+
+
+def test_every_shipped_folder_is_a_listed_package():
+    # setuptools ships a folder below a package only as a listed package (a stray folder of
+    # package data is deprecated and may be dropped by later setuptools).
+    tool = _pyproject()["tool"]["setuptools"]
+    listed, mapping = set(tool["packages"]), tool["package-dir"]
+    missing = []
+    for name, folder in mapping.items():
+        for sub in (ROOT / folder).rglob("*"):
+            if not sub.is_dir() or "__pycache__" in sub.parts:
+                continue
+            dotted = ".".join([name, *sub.relative_to(ROOT / folder).parts])
+            if any(f.is_file() for f in sub.iterdir()) and dotted not in listed:
+                missing.append(dotted)
+    assert not missing, f"pyproject.toml [tool.setuptools] packages lacks {missing}"
