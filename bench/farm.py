@@ -172,7 +172,11 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
                   ("farm-1x1", 1, 1, 1, False), (f"farm-{cpus}x1", cpus, 1, 1, False),
                   (f"farm-{cpus}x1-b{cpus}", cpus, cpus, 1, True)]
     if args.approaches:
-        approaches = [a for a in approaches if a[0] in args.approaches.split(",")]
+        wanted = args.approaches.split(",")
+        unknown = set(wanted) - {a[0] for a in approaches}
+        if unknown:
+            ap.error(f"unknown approaches {sorted(unknown)}; known: {[a[0] for a in approaches]}")
+        approaches = [a for a in approaches if a[0] in wanted]
     for name, workers, batch, threads, mcmc in approaches:
         settings = base.replace(threads=threads)
         if workers is None:

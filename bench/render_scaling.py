@@ -35,14 +35,7 @@ from matfarm.workers import supervisor as supervisor_module  # noqa: E402
 from matfarm.workers.protocol import RenderRequest  # noqa: E402
 from matfarm.workers.studio import RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import Supervisor, WorkerSettings  # noqa: E402
-
-TICK = os.sysconf("SC_CLK_TCK")
-
-
-def _cpu(pid: int) -> tuple[float, float]:
-    """(user, system) CPU seconds of a process, threads that ended included."""
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(") ", 1)[1].split()
-    return int(fields[11]) / TICK, int(fields[12]) / TICK
+from tests.procs import cpu_times as _cpu  # noqa: E402
 
 
 def measure(source: str, workers: int, settings: RenderSettings, renders: int) -> dict:

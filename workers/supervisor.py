@@ -67,11 +67,15 @@ class WorkerSettings:
                    max_renders=env.max_renders, recycle_rss_mb=env.recycle_rss_mb)
 
 
+def _cpu_cycles(render: RenderSettings) -> bool:
+    return render.device == "cpu" and render.engine == "cycles"
+
+
 def pool_cpus(render: RenderSettings) -> int:
     """CPUs a child rendering with ``render`` should size Blender's task pool for
     (``workers/child.py``): the render threads of a CPU Cycles render that uses fewer than
     every CPU this process may use, else 0 (all of them)."""
-    threads = render.threads if render.engine == "cycles" and render.device == "cpu" else 0
+    threads = render.threads if _cpu_cycles(render) else 0
     return threads if 0 < threads < len(os.sched_getaffinity(0)) else 0
 
 
@@ -101,7 +105,7 @@ class Supervisor:
         req_r, req_w = os.pipe()
         res_r, res_w = os.pipe()
         s = self.settings
-        cpu_only = s.render.device == "cpu" and s.render.engine == "cycles"
+        cpu_only = _cpu_cycles(s.render)
         cmd = [s.python, "-m", "matfarm.workers.child", "--in-fd", str(req_r),
                "--out-fd", str(res_w), "--workdir", str(self.workdir),
                "--settings", msgspec.json.encode(s.render).decode(),
