@@ -35,6 +35,8 @@ class ActorInfo:
     node: str
     starts: int
     """How many Blender children this actor has started."""
+    isolation: str = ""
+    """The OS isolation its Blender children run with (strict, basic, off)."""
 
 
 class RenderWorker:
@@ -55,7 +57,7 @@ class RenderWorker:
     def info(self) -> ActorInfo:
         """Identity without starting anything."""
         return ActorInfo(pid=os.getpid(), worker_pid=self.sup.pid, node=socket.gethostname(),
-                         starts=self.sup.starts)
+                         starts=self.sup.starts, isolation=self.sup.isolation)
 
     def check_health(self) -> bool:
         """True while the actor can take work (the child is restarted on demand)."""

@@ -239,6 +239,7 @@ class Context:
         busy = sum(r["busy"] for r in runners)
         return {"runners": runners, "workers": workers, "busy": busy,
                 "utilisation": busy / workers if workers else 0.0,
+                "isolation": sorted({r.get("isolation") or "unknown" for r in runners}),
                 "desired_workers": store.pool_target(), "queue_depth": store.queue_depth(),
                 "jobs_by_state": store.counts()}
 
@@ -558,7 +559,8 @@ def readyz(c: Context = Depends(ctx)) -> Any:
     runners = c.cluster_state()["runners"]
     if not runners:
         raise ApiError(503, "not_ready", "no live runner")
-    return {"ok": True, "runners": len(runners)}
+    return {"ok": True, "runners": len(runners),
+            "isolation": {r["id"]: r.get("isolation") or "unknown" for r in runners}}
 
 
 @router.get("/metrics", summary="Prometheus metrics (operators)")

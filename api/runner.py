@@ -69,8 +69,12 @@ class Runner:
     view of the shared pool."""
 
     def __init__(self, store: JobStore, shared: Any, make_farm: Any, max_jobs: int = 2,
-                 runner_id: str | None = None) -> None:
+                 runner_id: str | None = None, isolation: str = "") -> None:
         self.store, self.shared, self.make_farm = store, shared, make_farm
+        self.isolation = isolation
+        """The OS isolation this runner's render workers are configured with."""
+        self.isolation_seen: set[str] = set()
+        """The isolation the render results report their workers ran with."""
         self.max_jobs = max_jobs
         self.id = runner_id or f"{socket.gethostname()}-{os.getpid()}-{uuid.uuid4().hex[:6]}"
         self.active: dict[str, Active] = {}
@@ -234,6 +238,8 @@ class Runner:
                                            **snapshot})
 
     def _observe(self, result: Any) -> None:
+        if result.isolation:
+            self.isolation_seen.add(result.isolation)
         if result.render_s:
             self.store.observe_render(result.render_s)
             self.recent.append(result.render_s)
@@ -291,6 +297,7 @@ class Runner:
             "workers": pool.size, "busy": min(pool.size, pool.pending()),
             "jobs": sorted(self.active), "max_jobs": self.max_jobs,
             "finished": self.finished, "time": time.time(),
+            "isolation": ", ".join(sorted(self.isolation_seen)) or self.isolation,
             "completed": getattr(stats, "completed", 0), "autoscale": self.scaling})
 
     def sweep(self) -> int:

@@ -4,59 +4,13 @@
 from __future__ import annotations
 
 import contextlib
-import shutil
-import socket
-import subprocess
-import time
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from matfarm.errors import ConfigError
+from matfarm.api.localredis import local_redis
 from matfarm.jobs.store import JobStore, connect_redis
-
-LOCAL_PORT = 6390
-"""Port of the Redis ``matfarm serve`` starts when no ``MATFARM_REDIS_URL`` is set."""
-
-
-def local_url() -> str:
-    """The URL of the locally managed Redis."""
-    return f"redis://127.0.0.1:{LOCAL_PORT}/0"
-
-
-def redis_url(env: Any) -> str:
-    """The configured Redis URL, or the local one."""
-    return env.redis_url or local_url()
-
-
-def _reachable(port: int) -> bool:
-    with socket.socket() as s:
-        s.settimeout(0.5)
-        return s.connect_ex(("127.0.0.1", port)) == 0
-
-
-def start_local_redis(data_dir: Path, port: int = LOCAL_PORT) -> subprocess.Popen | None:
-    """Start ``redis-server`` (AOF on, every write synced) unless one already listens."""
-    if _reachable(port):
-        return None
-    binary = shutil.which("redis-server")
-    if binary is None:
-        raise ConfigError("redis-server is not installed (apt-get install redis-server), and"
-                          " MATFARM_REDIS_URL is not set")
-    data_dir.mkdir(parents=True, exist_ok=True)
-    proc = subprocess.Popen([binary, "--port", str(port), "--bind", "127.0.0.1",
-                             "--dir", str(data_dir), "--appendonly", "yes",
-                             "--appendfsync", "always", "--save", "",
-                             "--protected-mode", "yes"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    for _ in range(100):
-        if _reachable(port):
-            return proc
-        if proc.poll() is not None:
-            break
-        time.sleep(0.1)
-    raise ConfigError(f"redis-server did not start on port {port}")
 
 
 @dataclass(frozen=True)
@@ -75,23 +29,21 @@ class Paths:
 
 
 @contextlib.contextmanager
-def service_store(env: Any) -> Iterator[JobStore]:
-    """The job store, with a local Redis started (and stopped after) when none is set."""
-    proc = None
-    if env.redis_url is None:
-        proc = start_local_redis(Paths(Path(env.data_dir).expanduser()).redis)
-    try:
-        yield open_store(env)
-    finally:
-        if proc is not None:
-            proc.terminate()
-            proc.wait(timeout=30)
+def service_store(env: Any, own: bool = False, command: str = "matfarm") -> Iterator[JobStore]:
+    """The job store on ``MATFARM_REDIS_URL`` or, when none is set, on the data folder's local
+    Redis (``api.localredis``): the running owner's, or one started (and stopped after) for
+    this process; ``own`` (``matfarm serve``) refuses a data folder another process owns."""
+    if env.redis_url is not None:
+        yield open_store(env, env.redis_url)
+        return
+    with local_redis(Paths(Path(env.data_dir).expanduser()).redis, own, command) as url:
+        yield open_store(env, url)
 
 
-def open_store(env: Any) -> JobStore:
-    """The job store for these settings."""
+def open_store(env: Any, url: str) -> JobStore:
+    """The job store on the Redis at ``url`` (``redis://``, ``rediss://`` or ``unix://``)."""
     paths = Paths(Path(env.data_dir).expanduser())
-    return JobStore(connect_redis(redis_url(env)), paths.artifacts, reclaim_ms=env.reclaim_ms)
+    return JobStore(connect_redis(url), paths.artifacts, reclaim_ms=env.reclaim_ms)
 
 
 def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
@@ -108,6 +60,7 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
     from matfarm.cluster.resources import worker_plan
     from matfarm.jobs.run import Farm
     from matfarm.scoring.config import ScoringConfig
+    from matfarm.workers.isolation import resolve as resolve_isolation
     from matfarm.workers.studio import RenderSettings
     from matfarm.workers.supervisor import WorkerSettings
 
@@ -117,6 +70,12 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
     info = connect(ClusterSettings(address=env.ray_address, render_slots=max(workers, 64),
                                    scorer_slots=max_jobs + 1))
     wsettings = WorkerSettings.from_settings(env, RenderSettings(threads=threads))
+    # An embedded Ray runs the workers here: resolve once ("auto" becomes what this machine
+    # can do; strict that cannot run stops the runner). On a cluster each worker resolves the
+    # mode on its own node (a strict worker that cannot isolate fails to start), and the
+    # heartbeat shows what the render results report.
+    if env.ray_address is None:
+        wsettings = replace(wsettings, isolation=resolve_isolation(env.isolation))
     # One CPU reserved per worker, so operators can grow the pool to the cluster's CPUs.
     shared = SharedPool(RayRenderPool(workers, wsettings, render_threads=1))
     cache = Path(env.cache_dir).expanduser()
@@ -129,4 +88,5 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
                     make_sampler=lambda f, o: SamplerPool(f, env.sampler_replicas, o),
                     settings=env, gpus=gpus, threads=threads, resources=info.resources)
 
-    return Runner(store, shared, make_farm, max_jobs, runner_id)
+    return Runner(store, shared, make_farm, max_jobs, runner_id,
+                  isolation=wsettings.isolation)

@@ -8,7 +8,7 @@ weights of the same architecture (``"weights": "random"``): same cost, meaningle
 Then the texture-swd ranking on the real photos (if present): how often a crop of photo i
 scores closer to photo i than the other photos do.
 
-    .venv/bin/python bench/metrics.py [--repeats 2] [--photos /work/shared/photos] [--no-photos]
+    .venv/bin/python bench/metrics.py [--repeats 2] [--photos ../shared/photos] [--no-photos]
 """
 
 from __future__ import annotations
@@ -120,9 +120,11 @@ def photo_ranking(folder: Path, shift: int) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--repeats", type=int, default=2)
-    ap.add_argument("--photos", type=Path, default=Path("/work/shared/photos"))
+    ap.add_argument("--photos", type=Path,
+                    default=Path(__file__).resolve().parents[1].parent / "shared" / "photos")
     ap.add_argument("--no-photos", action="store_true")
-    ap.add_argument("--metrics", default="style,texture-swd,swd-pyramid,swd-vgg19,clip")
+    ap.add_argument("--metrics",
+                    default="appearance,style,texture-swd,swd-pyramid,swd-vgg19,clip")
     args = ap.parse_args()
     cfg = ScoringConfig.from_settings(load_settings())
     with tempfile.TemporaryDirectory():

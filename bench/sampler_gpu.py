@@ -52,8 +52,10 @@ import matfarm  # noqa: E402
 if importlib.util.find_spec("matfarm.samplers") is None:  # a checkout that is not installed
     matfarm.__path__.append(str(ROOT))
 
+from matfarm.samplers.checkpoint import dtype_arg  # noqa: E402
 from matfarm.samplers.generation import PRESETS, GenParams, candidate_seed  # noqa: E402
-from matfarm.samplers.prompts import conversation  # noqa: E402
+from matfarm.samplers.hf import MODEL_INPUTS  # noqa: E402
+from matfarm.samplers.prompts import model_prompt  # noqa: E402
 from tests.tiny_llava import TEMPLATE  # noqa: E402
 
 PAPER_S_PER_SAMPLE = 2.40
@@ -93,8 +95,9 @@ def big_config() -> Any:
 
 
 def big_tokenizer() -> Any:
-    """A byte-level tokenizer with LLaMA 3's size and special-token ids (no merges)."""
-    from tokenizers import AddedToken, Tokenizer, decoders, models, pre_tokenizers
+    """A byte-level tokenizer with LLaMA 3's size and special-token ids (no merges), which
+    adds BOS to what it encodes, as LLaMA 3's does."""
+    from tokenizers import AddedToken, Tokenizer, decoders, models, pre_tokenizers, processors
     from transformers import PreTrainedTokenizerFast
 
     vocab = {s: i for i, s in enumerate(sorted(pre_tokenizers.ByteLevel.alphabet()))}
@@ -106,6 +109,9 @@ def big_tokenizer() -> Any:
     tok.add_special_tokens([
         AddedToken(names.get(i, f"<|reserved_special_token_{i - FIRST_SPECIAL}|>"),
                    special=True, normalized=False) for i in range(FIRST_SPECIAL, VOCAB)])
+    bos = "<|begin_of_text|>"
+    tok.post_processor = processors.TemplateProcessing(
+        single=f"{bos} $A", pair=f"{bos} $A {bos} $B", special_tokens=[(bos, SPECIAL_IDS[bos])])
     return PreTrainedTokenizerFast(tokenizer_object=tok, bos_token="<|begin_of_text|>",
                                    eos_token="<|eot_id|>", pad_token="<pad>",
                                    model_max_length=TEXT["max_position_embeddings"])
@@ -201,7 +207,7 @@ def _build_big(out: Path) -> dict[str, Any]:
     t = time.perf_counter()
     with torch.device("cuda"):
         model = LlavaNextForConditionalGeneration._from_config(big_config(),
-                                                               dtype=torch.bfloat16)
+                                                               **dtype_arg(torch.bfloat16))
     torch.cuda.synchronize()
     init_s = time.perf_counter() - t
     params = sum(p.numel() for p in model.parameters())
@@ -245,10 +251,14 @@ def part_vllm(args: argparse.Namespace) -> dict[str, Any]:
     from transformers import AutoProcessor
 
     p = _params(args)
-    processor = AutoProcessor.from_pretrained(str(args.workdir))
-    prompt = processor.apply_chat_template(conversation("finetuned"), add_generation_prompt=True)
+    prompt = model_prompt(AutoProcessor.from_pretrained(str(args.workdir)), "finetuned")
     image = Image.open(args.image).convert("RGB")
-    from matfarm.samplers.vllm_backend import VLLMSettings, engine_args, sampling_params
+    from matfarm.samplers.vllm_backend import (
+        VLLMSettings,
+        engine_args,
+        engine_prompt,
+        sampling_params,
+    )
 
     t = time.perf_counter()  # the engine the vllm sampler configures, offline
     llm = vllm.LLM(**engine_args(VLLMSettings(
@@ -259,22 +269,22 @@ def part_vllm(args: argparse.Namespace) -> dict[str, Any]:
            "gpu_memory_utilization": args.gpu_memory_utilization}
     warm = sampling_params(msgspec.structs.replace(p, max_tokens=16), 1)
     t = time.perf_counter()
-    llm.generate([{"prompt": prompt, "multi_modal_data": {"image": ImageOps.mirror(image)}}],
-                 warm, use_tqdm=False)
+    llm.generate([engine_prompt(prompt, ImageOps.mirror(image))], warm, use_tqdm=False)
     row["warmup_s"] = time.perf_counter() - t
     row["warmup"] = "16 tokens on the mirrored image (the timed image is not prefix-cached)"
     left = args.deadline_s - (time.perf_counter() - start)
     if left < 30:
         return {**row, "status": f"stopped: {left:.0f} s left after start-up"}
     params = [sampling_params(p, candidate_seed(0, i)) for i in range(args.n)]
-    requests = [{"prompt": prompt, "multi_modal_data": {"image": image}}
-                for _ in range(args.n)]
+    requests = [engine_prompt(prompt, image) for _ in range(args.n)]
     t = time.perf_counter()
     outs = llm.generate(requests, params, use_tqdm=False)
     wall = time.perf_counter() - t
     lengths = [len(o.outputs[0].token_ids) for o in outs]
+    ran = list(outs[0].prompt_token_ids)
     row.update(_rates(len(outs), sum(lengths), wall), status="ok", samples_measured=len(outs),
-               prompt_tokens=len(outs[0].prompt_token_ids), all_full_length=all(
+               prompt_tokens=len(ran), prompt_bos=ran.count(TEXT["bos_token_id"]),
+               prompt_starts_with_bos=ran[0] == TEXT["bos_token_id"], all_full_length=all(
                    n == p.max_tokens for n in lengths), min_tokens=min(lengths),
                card=_card())
     del llm  # the process ends next, which frees the rest
@@ -300,7 +310,7 @@ def part_hf(args: argparse.Namespace) -> dict[str, Any]:
     device = "cpu" if args.tiny else "cuda"
     t = time.perf_counter()
     model = LlavaNextForConditionalGeneration.from_pretrained(
-        str(args.workdir), dtype=torch.float32 if args.tiny else torch.bfloat16,
+        str(args.workdir), **dtype_arg(torch.float32 if args.tiny else torch.bfloat16),
         device_map=device, attn_implementation="sdpa").eval()
     processor = AutoProcessor.from_pretrained(str(args.workdir))
     row = {"part": "hf", "device": device, "dtype": str(model.dtype), "attn": "sdpa",
@@ -313,23 +323,27 @@ def part_hf(args: argparse.Namespace) -> dict[str, Any]:
     row["warmup"] = "16 tokens on the mirrored image (the timed image is not prefix-cached)"
     left = args.deadline_s - (time.perf_counter() - start) - 15
     budget = min(args.hf_budget_s, left)
+    ids = inputs["input_ids"][0].tolist()
+    bos = processor.tokenizer.bos_token_id
     row.update(_hf_batches(generate, args.n, args.hf_batch, budget, _params(args).max_tokens),
-               budget_s=budget, batch=args.hf_batch, prompt_tokens=inputs["input_ids"].shape[1],
-               card=_card())
+               budget_s=budget, batch=args.hf_batch, prompt_tokens=len(ids),
+               prompt_bos=ids.count(bos), prompt_starts_with_bos=ids[0] == bos, card=_card())
     return row
 
 
 def _hf_inputs(processor: Any, image_path: Path, device: str, dtype: Any) -> dict[str, Any]:
+    """The hf sampler's inputs: the shared one-BOS prompt, the image expanded by the
+    processor."""
     from PIL import Image
 
-    prompt = processor.apply_chat_template(conversation("finetuned"), add_generation_prompt=True)
-    bos = processor.tokenizer.bos_token or ""
-    enc = processor(images=Image.open(image_path).convert("RGB"), text=prompt,
-                    return_tensors="pt", add_special_tokens=not (bos and prompt.startswith(bos)))
+    prompt = model_prompt(processor, "finetuned")
+    enc = processor(images=Image.open(image_path).convert("RGB"), text=prompt.text,
+                    return_tensors="pt", add_special_tokens=False)
     out = {}
     for key, value in enc.items():
-        value = value.to(device)
-        out[key] = value.to(dtype) if key == "pixel_values" else value
+        if key in MODEL_INPUTS:
+            value = value.to(device)
+            out[key] = value.to(dtype) if key == "pixel_values" else value
     return out
 
 
@@ -480,17 +494,20 @@ def _check() -> dict[str, Any]:
     tok_s = time.perf_counter() - t
     with torch.device("meta"):
         model = LlavaNextForConditionalGeneration._from_config(big_config(),
-                                                               dtype=torch.bfloat16)
+                                                               **dtype_arg(torch.bfloat16))
     processor = big_processor(tok)
-    prompt = processor.apply_chat_template(conversation("finetuned"), add_generation_prompt=True)
+    prompt = model_prompt(processor, "finetuned")
     enc = processor(images=Image.open(ROOT / "examples/images/brick_variant.jpg").convert("RGB"),
-                    text=prompt, return_tensors="pt", add_special_tokens=False)
+                    text=prompt.text, return_tensors="pt", add_special_tokens=False)
     ids = {name: tok.convert_tokens_to_ids(name) for name in SPECIAL_IDS}
     return {"params": sum(p.numel() for p in model.parameters()), "tokenizer_len": len(tok),
             "tokenizer_s": tok_s, "special_ids_ok": ids == SPECIAL_IDS, "special_ids": ids,
             "prompt_tokens_512px": enc["input_ids"].shape[1],
             "image_tokens_512px": int((enc["input_ids"] == LLAVA["image_token_index"]).sum()),
-            "prompt": prompt}
+            "vllm_prompt_tokens": len(prompt.token_ids),
+            "bos_in_vllm_prompt": prompt.token_ids.count(TEXT["bos_token_id"]),
+            "bos_added_by_tokenizer": tok("x")["input_ids"][0] == TEXT["bos_token_id"],
+            "prompt": prompt.text}
 
 
 PARTS = {"build": part_build, "vllm": part_vllm, "hf": part_hf}

@@ -47,7 +47,7 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     """New tokens per candidate (``None``: the preset's 2,048)."""
     metric: str = "auto"
     """Selection metric; ``auto``: ``style`` when VGG19 weights are present, else
-    ``texture-swd`` (the chosen name is recorded in the result)."""
+    ``appearance`` (the chosen name is recorded in the result)."""
     preset: str = "default"
     """Render preset (``workers.studio.PRESETS``)."""
     seed: int = 0

@@ -68,12 +68,10 @@ def prepare_input(path: Path) -> bytes:
 
 
 def choose_metric(name: str, cfg: Any = None) -> str:
-    """``auto`` -> ``style`` when its VGG19 weights are present, else ``texture-swd``."""
-    if name != "auto":
-        return name
-    from matfarm.scoring import availability
+    """``auto`` -> ``style`` when its VGG19 weights are present, else ``appearance``."""
+    from matfarm.scoring import choose_metric as choose
 
-    return "style" if availability("style", cfg).available else "texture-swd"
+    return choose(name, cfg)
 
 
 @dataclass

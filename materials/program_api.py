@@ -14,9 +14,12 @@ through to the running Blender unchanged. Either way names and identifiers work.
 
 from __future__ import annotations
 
+import functools
+import json
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from matfarm.materials import compat
@@ -31,6 +34,15 @@ DENIED_NODE_TYPES = {
     "ShaderNodeTexPointDensity": "point density reads objects outside the material",
 }
 EXTRA_NODE_TYPES = ("NodeFrame", "NodeReroute")
+ALLOWLIST_FILE = Path(__file__).parent / "data" / "node-allowlist.json"
+
+
+@functools.cache
+def allowed_node_types() -> frozenset[str]:
+    """The reviewed node types a program may create (``materials/data/node-allowlist.json``,
+    built from the shipped node-layout dumps by ``build_node_allowlist.py``): a type a newer
+    Blender adds is refused until it has been reviewed and the list rebuilt."""
+    return frozenset(json.loads(ALLOWLIST_FILE.read_text(encoding="utf-8"))["types"])
 PASS_THROUGH = {"ShaderNodeGroup", "NodeFrame", "NodeReroute"}  # sockets depend on the instance
 NODE_FIELDS = {"name", "label", "location", "width", "hide", "mute", "select", "show_options",
                "show_preview", "show_texture", "use_custom_color", "color"}
@@ -356,6 +368,9 @@ class NodesProxy(_Opaque):
             raise PolicyViolation(f"node type {type} is not allowed: {DENIED_NODE_TYPES[type]}")
         if not (type.startswith("ShaderNode") or type in EXTRA_NODE_TYPES):
             raise RuntimeError(f"Node type {type} undefined")
+        if type not in allowed_node_types():
+            raise PolicyViolation(f"node type {type} is not on the reviewed allow-list of node"
+                                  " types (materials/data/node-allowlist.json)")
         if len(ctx.tree.nodes) >= ctx.max_nodes:
             raise ProgramLimitError(f"node limit of {ctx.max_nodes} nodes reached")
         shim = None

@@ -25,13 +25,15 @@
 | ``MATFARM_OPENAI_MODEL`` | ``openai`` sampler default model name | none |
 | ``MATFARM_OPENAI_API_KEY`` | ``openai`` sampler key (``OPENAI_API_KEY`` if unset) | none |
 | ``MATFARM_OPENAI_CONCURRENCY`` | ``openai`` sampler requests in flight per stream | 8 |
-| ``MATFARM_REDIS_URL`` | Redis of the job service; unset: ``matfarm serve`` starts one | local |
+| ``MATFARM_OPENAI_DIALECT`` | ``openai`` sampler fields: ``openai``, ``vllm``, ``auto`` | auto |
+| ``MATFARM_REDIS_URL`` | job service Redis (``redis://``, ``unix://``); unset: its own | local |
 | ``MATFARM_DATA_DIR`` | service data: artifacts, local Redis files | ``~/.local/share/matfarm`` |
 | ``MATFARM_MODELS_DIR`` | models the service may serve (jobs name a subfolder) | none |
 | ``MATFARM_RECLAIM_MS`` | a job idle this long in a dead runner's hands is taken over | 30000 |
 | ``MATFARM_AUTH_FAILURES`` | unknown tokens per client address and window, then 429 (0: off) | 20 |
 | ``MATFARM_AUTH_WINDOW_S`` | that window in seconds (an address's first failure opens it) | 60 |
 | ``MATFARM_TOKEN`` | API token for ``matfarm submit`` / ``status`` | none |
+| ``MATFARM_ISOLATION`` | Blender child sandbox: ``strict``, ``basic``, ``off`` | strict if it can |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
 
@@ -41,6 +43,7 @@ import os
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from matfarm.errors import ConfigError
 
@@ -91,8 +94,11 @@ class Settings:
     openai_model: str | None = None
     openai_api_key: str | None = field(default=None, repr=False)
     openai_concurrency: int = 8
+    openai_dialect: str = "auto"
+    """What the endpoint accepts: ``openai`` (standard fields only), ``vllm`` (vLLM/SGLang
+    extensions such as ``top_k``), ``auto`` (the endpoint's ``/models`` decides)."""
     redis_url: str | None = None
-    """Redis of the job service; ``None``: the local one ``matfarm serve`` manages."""
+    """Redis of the job service; ``None``: the data folder's own (``api.localredis``)."""
     data_dir: str = "~/.local/share/matfarm"
     models_dir: str | None = None
     api_token: str | None = field(default=None, repr=False)
@@ -102,6 +108,9 @@ class Settings:
     from it gets 429 until the window ends (0: no limit)."""
     auth_window_s: int = 60
     """The rate-limit window (seconds), opened by an address's first unknown token."""
+    isolation: str = "auto"
+    """OS sandbox of Blender children (``workers/isolation.py``): ``strict``, ``basic``,
+    ``off``, or ``auto`` (unset: strict where the kernel allows it, else basic)."""
 
 
 def _int(env: Mapping[str, str], key: str, default: int) -> int:
@@ -154,6 +163,7 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         openai_model=env.get("MATFARM_OPENAI_MODEL") or None,
         openai_api_key=env.get("MATFARM_OPENAI_API_KEY") or env.get("OPENAI_API_KEY") or None,
         openai_concurrency=_int(env, "MATFARM_OPENAI_CONCURRENCY", 8),
+        openai_dialect=_choice(env, "MATFARM_OPENAI_DIALECT", ("auto", "openai", "vllm")),
         redis_url=env.get("MATFARM_REDIS_URL") or None,
         data_dir=env.get("MATFARM_DATA_DIR") or "~/.local/share/matfarm",
         models_dir=env.get("MATFARM_MODELS_DIR") or None,
@@ -162,7 +172,38 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         auth_failures=_at_least(env, "MATFARM_AUTH_FAILURES", 20, 0),
         auth_window_s=_at_least(env, "MATFARM_AUTH_WINDOW_S", 60, 1),
         hf_cache=_hf_cache(env),
+        isolation=_choice(env, "MATFARM_ISOLATION", ("auto", "strict", "basic", "off")),
     )
+
+
+CHILD_ENV_ALLOWED = ("PATH", "LANG", "LANGUAGE", "TZ", "OCIO", "PYTHONPATH", "PYTHONHASHSEED",
+                     "OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                     "CUDA_VISIBLE_DEVICES", "NVIDIA_VISIBLE_DEVICES",
+                     "NVIDIA_DRIVER_CAPABILITIES", "HIP_VISIBLE_DEVICES", "ROCR_VISIBLE_DEVICES",
+                     "LD_LIBRARY_PATH")
+"""Variables an isolated Blender child inherits (besides ``LC_*``); all others are dropped."""
+_SECRET_WORDS = ("KEY", "TOKEN", "SECRET", "PASSWORD", "PASSWD", "CREDENTIAL", "AUTH",
+                 "REDIS", "COOKIE", "SESSION")
+
+
+def child_environment(workdir: Path, env: Mapping[str, str] | None = None) -> dict[str, str]:
+    """The environment of an isolated Blender child: the allow-listed part of ``env``
+    (``os.environ`` unless given), never a variable whose name looks like a secret, with
+    ``HOME`` and the temp dirs inside its private ``workdir``."""
+    env = os.environ if env is None else env
+    out = {}
+    for key, value in env.items():
+        if key not in CHILD_ENV_ALLOWED and not key.startswith("LC_"):
+            continue
+        if any(word in key.upper() for word in _SECRET_WORDS):
+            continue
+        out[key] = value
+    out.setdefault("PATH", "/usr/local/bin:/usr/bin:/bin")
+    home, tmp = workdir / "home", workdir / "tmp"
+    out.update(HOME=str(home), TMPDIR=str(tmp), TMP=str(tmp), TEMP=str(tmp),
+               XDG_CACHE_HOME=str(home / ".cache"), XDG_CONFIG_HOME=str(home / ".config"),
+               PYTHONNOUSERSITE="1", PYTHONDONTWRITEBYTECODE="1")
+    return out
 
 
 def _torch_home(env: Mapping[str, str]) -> str | None:

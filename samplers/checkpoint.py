@@ -189,13 +189,24 @@ def apply_checkpoint(model: Any, checkpoint: Path) -> MergeReport:
     return report
 
 
+def dtype_arg(dtype: Any) -> dict[str, Any]:
+    """The keyword that sets a model's dtype in ``from_pretrained`` / ``_from_config``:
+    ``dtype`` from transformers 4.56 on, ``torch_dtype`` before (older releases take
+    ``dtype=`` without a word and load in float32: 32 GB for the 8B model)."""
+    import transformers
+
+    found = re.match(r"(\d+)\.(\d+)", transformers.__version__)
+    old = found is not None and (int(found[1]), int(found[2])) < (4, 56)
+    return {"torch_dtype" if old else "dtype": dtype}
+
+
 def load_base(base: Path, dtype: str = "auto", device: str = "cpu") -> tuple[Any, Any]:
     """(model, processor) of a local LLaVA-NeXT folder."""
     from transformers import AutoProcessor, LlavaNextForConditionalGeneration
 
     if not (base / "config.json").is_file():
         raise InputError(f"{base}: not a model folder (no config.json)")
-    model = LlavaNextForConditionalGeneration.from_pretrained(str(base), dtype=dtype,
+    model = LlavaNextForConditionalGeneration.from_pretrained(str(base), **dtype_arg(dtype),
                                                               device_map=device)
     return model.eval(), AutoProcessor.from_pretrained(str(base))
 

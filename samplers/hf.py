@@ -2,10 +2,10 @@
 """The ``hf`` sampler: a LLaVA-NeXT in transformers (the paper's own code path), CPU or GPU.
 
 The model is a local folder (a merged checkpoint, or a base model plus a VLMaterial
-checkpoint given as ``adapter``, merged on load). The prompt is built exactly as in training:
-the processor's chat template over one user turn (``prompts.conversation``) with the
-generation prompt, special tokens added only when the template did not already start with
-BOS. A batch repeats the one input along the batch dimension, as the paper does.
+checkpoint given as ``adapter``, merged on load). The prompt is built exactly as in training
+and as the ``vllm`` backend builds it (``prompts.model_prompt``): the processor's chat template
+over one user turn with the generation prompt, one BOS, no special tokens added by the
+tokenizer. A batch repeats the one input along the batch dimension, as the paper does.
 
 Sampling is seeded per candidate: a logits processor applies temperature, top-k and top-p and
 draws each row's token with that row's own generator (seeded ``candidate_seed(seed, i)``),
@@ -27,7 +27,10 @@ from matfarm.errors import InputError
 from matfarm.samplers.base import Candidate, SampleRequest
 from matfarm.samplers.extract import screen
 from matfarm.samplers.generation import GenParams, ModelSettings, candidate_seed
-from matfarm.samplers.prompts import check_prompt, conversation
+from matfarm.samplers.prompts import check_bos, check_prompt, model_prompt
+
+MODEL_INPUTS = ("input_ids", "attention_mask", "pixel_values", "image_sizes")
+"""What LLaVA-NeXT's ``generate`` takes from the processor's output."""
 
 
 class HFSettings(ModelSettings, frozen=True, kw_only=True):
@@ -103,8 +106,8 @@ class HFSampler:
         self.label = Path(settings.model).name + (f"+{Path(settings.adapter).name}"
                                                   if settings.adapter else "")
         self._lock = threading.Lock()
-        self.prompt_text = self.processor.apply_chat_template(
-            conversation(settings.prompt), add_generation_prompt=True)
+        self.prompt = model_prompt(self.processor, settings.prompt)
+        self.prompt_text = self.prompt.text
 
     def _inputs(self, image_jpeg: bytes, rows: int) -> dict[str, Any]:
         from PIL import Image
@@ -113,11 +116,13 @@ class HFSampler:
             image = Image.open(io.BytesIO(image_jpeg)).convert("RGB")
         except Exception as err:
             raise InputError(f"the sampler could not read the input image: {err}") from err
-        bos = self.tokenizer.bos_token or ""
-        inputs = self.processor(images=image, text=self.prompt_text, return_tensors="pt",
-                                add_special_tokens=not (bos and self.prompt_text.startswith(bos)))
+        inputs = self.processor(images=image, text=self.prompt.text, return_tensors="pt",
+                                add_special_tokens=False)
+        check_bos(inputs["input_ids"][0].tolist(), self.tokenizer.bos_token_id)
         out = {}
         for key, value in inputs.items():
+            if key not in MODEL_INPUTS:  # token_type_ids (transformers 4.x), which generate
+                continue                 # refuses for LLaVA-NeXT
             value = value.to(self.device)
             if key == "pixel_values" and value.is_floating_point():
                 value = value.to(self.model.dtype)

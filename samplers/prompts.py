@@ -6,13 +6,23 @@ These strings are part of a model's interface: a fine-tuned model only ever saw
 :data:`ZERO_SHOT` replaces it for base models (the paper's ``SYSTEM_PROMPT_LLAVA``), and
 :data:`GPT` is the paper's prompt for GPT-style baselines (``SYSTEM_PROMPT_GPT``), sent as a
 system message. Prompt names: ``finetuned``, ``zero-shot``, ``gpt``.
+
+:func:`model_prompt` turns a prompt into what the local backends (``hf``, ``vllm``) give the
+model: the processor's chat template over :func:`conversation` with the generation prompt, as a
+text that begins with exactly one BOS and the token ids of that text (special tokens never added
+by the tokenizer, the image placeholder not yet expanded). ``hf`` hands the text to the
+processor, which expands the placeholder; ``vllm`` hands the ids to the engine, which expands it
+the same way. Either way the model sees the sequence it was trained on: one BOS, never the
+template's BOS plus the tokenizer's.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from matfarm.errors import InputError
+import msgspec
+
+from matfarm.errors import ConfigError, InputError
 
 FINETUNED = ("Write a Python function with Blender API to create a material node graph for"
              " this image.")
@@ -85,3 +95,41 @@ def openai_messages(name: str, image_url: str) -> list[dict[str, Any]]:
     if name == "gpt":
         return [{"role": "system", "content": GPT}, {"role": "user", "content": [image]}]
     return [{"role": "user", "content": [{"type": "text", "text": PROMPTS[name]}, image]}]
+
+
+class ModelPrompt(msgspec.Struct, frozen=True, kw_only=True):
+    """A prompt as the local backends send it (see the module docstring)."""
+
+    text: str
+    """The rendered chat template, starting with BOS where the tokenizer has one; tokenise it
+    with ``add_special_tokens=False``."""
+    token_ids: list[int]
+    """``text`` tokenised: exactly one BOS, first; one image placeholder token per image."""
+
+
+def model_prompt(processor: Any, name: str) -> ModelPrompt:
+    """The prompt ``name`` for a transformers processor (chat template + tokenizer).
+
+    ConfigError when the template puts BOS anywhere but at the start (or more than once).
+    """
+    text = processor.apply_chat_template(conversation(name), add_generation_prompt=True)
+    tok = processor.tokenizer
+    bos = tok.bos_token
+    if bos and not text.startswith(bos):
+        text = bos + text  # what a LLaMA tokenizer's add_special_tokens would have put there
+    ids = list(tok(text, add_special_tokens=False)["input_ids"])
+    check_bos(ids, tok.bos_token_id)
+    return ModelPrompt(text=text, token_ids=ids)
+
+
+def check_bos(ids: list[int], bos_id: int | None) -> list[int]:
+    """``ids`` if they begin with the one BOS they hold (or ``bos_id`` is None); ConfigError
+    otherwise."""
+    if bos_id is None:
+        return ids
+    count = ids.count(bos_id)
+    if count != 1 or ids[0] != bos_id:
+        where = "not first" if count == 1 else f"{count} times"
+        raise ConfigError(f"the prompt holds BOS (id {bos_id}) {where}: the chat template and"
+                          " the tokenizer disagree about who adds it")
+    return ids

@@ -93,5 +93,6 @@ def model_factory(choice: ModelChoice, env: Any, gpus: bool,
                           " MATFARM_OPENAI_MODEL)")
     settings = OpenAISettings(base_url=env.openai_base_url, model=model,
                               api_key=env.openai_api_key, prompt=choice.prompt_name,
-                              params=choice.params, concurrency=env.openai_concurrency)
+                              params=choice.params, concurrency=env.openai_concurrency,
+                              dialect=env.openai_dialect)
     return functools.partial(OpenAISampler, settings), {"num_cpus": 0}

@@ -3,10 +3,13 @@
 
 One replica holds one engine (``AsyncLLMEngine``, the engine behind ``vllm.LLM`` and
 ``vllm serve``), so the candidates of every job streaming from the replica are batched
-together as they arrive. The prompt is the processor's chat template applied to the same
-conversation the ``hf`` sampler uses (``prompts.conversation``), the image goes in as
-multi-modal data, and each candidate is its own request with ``n=1`` and
-``seed=candidate_seed(seed, i)``, so it does not depend on what else the engine is running.
+together as they arrive. The prompt goes in as token ids (:func:`engine_prompt`), the ones
+``prompts.model_prompt`` builds for the ``hf`` sampler too: vLLM tokenises a text prompt with
+the tokenizer's special tokens, which for LLaMA 3 would put a second BOS after the one the
+chat template writes. The ids hold one image placeholder, which vLLM's LLaVA-NeXT processor
+expands for the image given as multi-modal data, as transformers' processor does. Each
+candidate is its own request with ``n=1`` and ``seed=candidate_seed(seed, i)``, so it does not
+depend on what else the engine is running.
 A stream submits up to ``window`` requests ahead of the candidate it is waiting for and aborts
 the ones still running when it is closed.
 
@@ -29,7 +32,7 @@ from matfarm.errors import ConfigError, InputError, SamplerError
 from matfarm.samplers.base import Candidate, SampleRequest
 from matfarm.samplers.extract import screen
 from matfarm.samplers.generation import GenParams, ModelSettings, candidate_seed
-from matfarm.samplers.prompts import check_prompt, conversation
+from matfarm.samplers.prompts import ModelPrompt, check_prompt, model_prompt
 
 
 class VLLMSettings(ModelSettings, frozen=True, kw_only=True):
@@ -70,6 +73,12 @@ def engine_args(settings: VLLMSettings) -> dict[str, Any]:
     return args
 
 
+def engine_prompt(prompt: ModelPrompt, image: Any) -> dict[str, Any]:
+    """The request vLLM's ``generate`` takes (a ``TokensPrompt``): the prompt's token ids, one
+    BOS first, and the image as multi-modal data."""
+    return {"prompt_token_ids": list(prompt.token_ids), "multi_modal_data": {"image": image}}
+
+
 def sampling_params(params: GenParams, seed: int) -> Any:
     """vLLM ``SamplingParams`` for one candidate."""
     from vllm import SamplingParams
@@ -101,8 +110,7 @@ class VLLMSampler:
                               " checkpoint (matfarm model merge) and serve the merged model")
         self.settings = settings
         processor = AutoProcessor.from_pretrained(settings.model)
-        self.prompt_text = processor.apply_chat_template(conversation(settings.prompt),
-                                                         add_generation_prompt=True)
+        self.prompt = model_prompt(processor, settings.prompt)
         self.engine = vllm.AsyncLLMEngine.from_engine_args(
             vllm.AsyncEngineArgs(**engine_args(settings)))
         self.lora = None
@@ -115,7 +123,7 @@ class VLLMSampler:
     async def _one(self, image: Any, seed: int, request_id: str) -> tuple[str, str | None]:
         final = None
         async for out in self.engine.generate(
-                {"prompt": self.prompt_text, "multi_modal_data": {"image": image}},
+                engine_prompt(self.prompt, image),
                 sampling_params(self.settings.params, seed), request_id,
                 lora_request=self.lora):
             final = out

@@ -21,6 +21,7 @@ from matfarm.scoring.metrics import (
     MetricResult,
     Scorer,
     availability,
+    choose_metric,
     get_metric,
     score,
 )
@@ -28,5 +29,6 @@ from matfarm.scoring.metrics import (
 __all__ = [
     "DEFAULT_METRIC", "METRICS", "Availability", "Metric", "MetricResult",
     "MetricUnavailableError", "Scorer", "ScoringConfig", "ScoringError", "UnknownMetricError",
-    "WeightsFormatError", "WeightsNotFoundError", "availability", "get_metric", "score",
+    "WeightsFormatError", "WeightsNotFoundError", "availability", "choose_metric", "get_metric",
+    "score",
 ]

@@ -54,6 +54,26 @@ class ScoringConfig:
     swd_octave_shift: int = 1
     """``texture-swd``/``swd-pyramid``: pyramid bands may be paired up to this many octaves
     apart, the best pairing counting (0: plain band-to-band, fully scale-sensitive)."""
+    appearance_size: int = 256
+    """``appearance``: side (pixels) of the finest pyramid level; larger inputs are
+    blurred down to it (detail finer than 2 px of a 256 px view is noise and JPEG)."""
+    appearance_texture_weight: float = 0.5
+    """``appearance``: weight of each level's texture distance next to its colour distance."""
+    appearance_lightness_tolerance: float = 20.0
+    """``appearance``: median-L* differences up to this are free (a photo's exposure is
+    arbitrary: a flash photo of a material can sit 1-1.5 stops, about 20 L*, off the
+    studio render of the same material); each image's median L* is taken out of its colour
+    samples, so overall lightness counts only through this term."""
+    appearance_lightness_weight: float = 0.25
+    """``appearance``: weight per L* unit of median-lightness difference beyond the
+    tolerance."""
+    appearance_colour_dirs: int = 32
+    """``appearance``: random directions in Lab for the colour distributions."""
+    appearance_highlight_radius: float = 0.15
+    """``appearance``: samples are drawn outside a centred disk of this radius (fraction of
+    the image side), where the flash highlight of photos and studio renders sits."""
+    appearance_trim: float = 0.02
+    """``appearance``: fraction of quantiles left out at each end of every projection."""
     swd_vgg_points: int = 16384
     """VGG-feature SWD: feature vectors sampled per layer (all when the layer has fewer)."""
 

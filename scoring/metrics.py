@@ -4,6 +4,7 @@
 | name | what | needs | better |
 |---|---|---|---|
 | ``style`` | the paper's VGG19 Gram L1 + 0.1 x colour L1 | VGG19 weights | lower |
+| ``appearance`` | multi-scale SWD of CIELAB colours and Lab texture patches | nothing | lower |
 | ``texture-swd`` | Laplacian-patch SWD + 0.1 x colour L1 | nothing | lower |
 | ``swd`` | ``swd-vgg19`` when VGG19 weights exist, else ``swd-pyramid`` | - | lower |
 | ``swd-vgg19`` | SWD of VGG19 relu1_1..relu5_1 features | VGG19 weights | lower |
@@ -23,6 +24,7 @@ from typing import Any, Protocol
 
 import torch
 
+from matfarm.scoring.appearance import Appearance
 from matfarm.scoring.clip import ClipSimilarity
 from matfarm.scoring.config import ScoringConfig
 from matfarm.scoring.errors import MetricUnavailableError, UnknownMetricError
@@ -60,6 +62,7 @@ def _swd_auto(cfg: ScoringConfig) -> Metric:
 
 METRICS: dict[str, Callable[[ScoringConfig], Metric]] = {
     "style": StyleLoss,
+    "appearance": Appearance,
     "texture-swd": lambda cfg: PyramidSWD(cfg, colour=True),
     "swd": _swd_auto,
     "swd-vgg19": VGGSWD,
@@ -67,8 +70,16 @@ METRICS: dict[str, Callable[[ScoringConfig], Metric]] = {
     "clip": ClipSimilarity,
 }
 """Metric name -> factory. Factories raise ``MetricUnavailableError`` when files are absent."""
-DEFAULT_METRIC = "texture-swd"
-"""The metric used when none is named: it needs no downloaded weights."""
+DEFAULT_METRIC = "appearance"
+"""The weights-free metric: what ``auto`` means where the VGG19 weights are absent."""
+
+
+def choose_metric(name: str, cfg: ScoringConfig | None = None) -> str:
+    """``auto`` -> ``style`` where its VGG19 weights are present, else :data:`DEFAULT_METRIC`
+    (the pipeline's and ``matfarm score``'s default); any other name is returned as it is."""
+    if name != "auto":
+        return name
+    return "style" if availability("style", cfg).available else DEFAULT_METRIC
 
 
 def get_metric(name: str, cfg: ScoringConfig | None = None) -> Metric:

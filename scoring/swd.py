@@ -64,7 +64,7 @@ def sorted_projections(points: torch.Tensor, directions: torch.Tensor) -> torch.
     return torch.sort((points @ directions).transpose(1, 2), dim=-1).values
 
 
-def _resample_sorted(values: torch.Tensor, n: int) -> torch.Tensor:
+def resample_sorted(values: torch.Tensor, n: int) -> torch.Tensor:
     """Empirical quantiles of sorted ``[..., M]`` at ``n`` evenly spaced levels (linear)."""
     m = values.shape[-1]
     if m == n:
@@ -91,7 +91,7 @@ def sliced_distance(target: torch.Tensor, candidates: torch.Tensor, power: int =
         ``[B]``: the mean over directions and quantiles.
     """
     n = min(target.shape[-1], candidates.shape[-1])
-    diff = _resample_sorted(candidates, n) - _resample_sorted(target, n)
+    diff = resample_sorted(candidates, n) - resample_sorted(target, n)
     return (diff.abs() if power == 1 else diff.square()).mean(dim=(1, 2))
 
 
@@ -105,15 +105,20 @@ def _blur(images: torch.Tensor, gain: float = 1.0) -> torch.Tensor:
     return F.conv2d(F.pad(x, (0, 0, 2, 2), mode="reflect"), cols, groups=c)
 
 
-def _down(images: torch.Tensor) -> torch.Tensor:
+def blur_down(images: torch.Tensor) -> torch.Tensor:
+    """One Gaussian-pyramid step down: binomial blur, then every second pixel."""
     return _blur(images)[:, :, ::2, ::2]
 
 
-def _up(images: torch.Tensor, height: int, width: int) -> torch.Tensor:
+def blur_up(images: torch.Tensor, height: int, width: int) -> torch.Tensor:
+    """One pyramid step up to ``height`` x ``width``: zero insertion, then a 4x binomial blur."""
     b, c, h, w = images.shape
     z = images.new_zeros(b, c, height, width)
     z[:, :, ::2, ::2] = images
     return _blur(z, gain=4.0)
+
+
+_down, _up = blur_down, blur_up
 
 
 def laplacian_pyramid(images: torch.Tensor, min_size: int = 16) -> list[torch.Tensor]:

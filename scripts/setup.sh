@@ -21,9 +21,10 @@ apt_install() {
 }
 
 # bpy loads these at run time (X/GL client libraries, even when rendering headless);
-# matfarm serve starts redis-server when no MATFARM_REDIS_URL is set.
+# matfarm serve starts redis-server when no MATFARM_REDIS_URL is set; bubblewrap is the OS
+# sandbox of every Blender child (MATFARM_ISOLATION=strict, docs/sandbox.md).
 apt_install libxrender1 libxi6 libxkbcommon0 libsm6 libxfixes3 libxxf86vm1 libegl1 libgl1 \
-  redis-server
+  redis-server bubblewrap
 if [ $want_test = 1 ]; then
   # redis-server for the job store tests; Debian's Blender 3.4.1 is the 3.x fidelity oracle;
   # chromium drives the web UI tests.
@@ -37,6 +38,8 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip
 if [ $want_test = 1 ]; then
   .venv/bin/python -m pip install -q -e ".[test]"
+  # the model libraries at pyproject's floors, beside the venv (tests/floor_check.py)
+  .venv/bin/python -m pip install -q --no-deps --upgrade --target .floors -r scripts/floors.txt
 else
   .venv/bin/python -m pip install -q -e .
 fi

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import re
 import uuid
 from pathlib import Path
 
@@ -16,6 +17,18 @@ from tests.service import service  # noqa: F401 - the job-service fixture
 TESTS = Path(__file__).parent
 CORPUS_33 = TESTS / "corpus" / "compat33"
 HOSTILE = TESTS / "corpus" / "hostile"
+
+
+def hostile_expectation(text: str) -> tuple[str, tuple[str, ...]]:
+    """What a hostile program's header promises: ``("rejected", ("policy", "syntax"))`` or
+    ``("contained", kinds)`` with the error kinds it may end with (``# expect: contained
+    (timeout|crash)``: whichever limit the load lets it reach first)."""
+    m = re.search(r"^# expect: (rejected|contained)(?: \(([a-z|]+)\))?$", text, re.MULTILINE)
+    assert m, "hostile programs declare '# expect: rejected' or '# expect: contained (kinds)'"
+    if m.group(1) == "rejected":
+        return "rejected", ("policy", "syntax")
+    assert m.group(2), "a contained attack names the error kinds it ends with"
+    return "contained", tuple(m.group(2).split("|"))
 
 # Small and fast: for behaviour tests that do not judge validity.
 FAST = RenderSettings(samples=1, resolution=64, timeout_s=60.0)
@@ -34,3 +47,11 @@ def supervisor():
     sup = Supervisor(WorkerSettings(render=FAST))
     yield sup
     sup.close()
+
+
+
+@pytest.fixture(scope="session")
+def library_cache(tmp_path_factory):
+    """One library-render cache for the session: the library (179 materials) is rendered at
+    the ranking preset once, not once per module (entries are keyed by content hash)."""
+    return tmp_path_factory.mktemp("library-cache")

@@ -18,7 +18,8 @@ def _stat(pid: int) -> tuple[str, int]:
 
 def blender_children(ancestor: int) -> dict[int, float]:
     """Resident memory (MiB) by pid of every live Blender child below process ``ancestor``
-    (a runner, a test); Blender processes of other trees are left out."""
+    (a runner, a test); Blender processes of other trees are left out, and so is the
+    bubblewrap sandbox around a strict child (its command line names the child too)."""
     out = {}
     for entry in Path("/proc").iterdir():
         if not entry.name.isdigit():
@@ -26,6 +27,8 @@ def blender_children(ancestor: int) -> dict[int, float]:
         try:
             if CHILD not in (entry / "cmdline").read_bytes().decode(errors="replace"):
                 continue
+            if (entry / "comm").read_text().strip() == "bwrap":
+                continue  # the sandbox around a strict child, not the child
             state, parent = _stat(int(entry.name))
             while parent > 1 and parent != ancestor:
                 parent = _stat(parent)[1]

@@ -2,8 +2,9 @@
 """A tiny LLaVA-NeXT built and trained here, for testing the model samplers without downloads.
 
 :func:`build_base` writes a randomly initialised LLaVA-NeXT (a 2-layer LLaMA, a 2-layer CLIP
-tower at 56 px, a byte-level BPE tokenizer trained on the shipped library, a LLaMA-3-style
-chat template) as a transformers folder. :func:`train_checkpoint` then teaches it, through a
+tower at 56 px, a byte-level BPE tokenizer trained on the shipped library that adds BOS by
+default as LLaMA 3's does, a LLaMA-3-style chat template that writes BOS too) as a transformers
+folder. :func:`train_checkpoint` then teaches it, through a
 peft LoRA (r=8, alpha=32, every linear layer of the language model) and a trainable
 projector, to answer the fine-tuning prompt with a fixed mixture of responses (the base is
 first trained in full on the same responses at other frequencies, standing in for a
@@ -54,7 +55,7 @@ BASE_MIXTURE = (1, 5, 1, 2, 1)
 
 
 def _tokenizer():
-    from tokenizers import Tokenizer, decoders, models, pre_tokenizers, trainers
+    from tokenizers import Tokenizer, decoders, models, pre_tokenizers, processors, trainers
     from transformers import PreTrainedTokenizerFast
 
     root = Path(__file__).resolve().parents[1] / "materials" / "library"
@@ -66,6 +67,10 @@ def _tokenizer():
     tok.train_from_iterator(texts, trainers.BpeTrainer(
         vocab_size=2000, special_tokens=SPECIALS,
         initial_alphabet=pre_tokenizers.ByteLevel.alphabet()))
+    bos = SPECIALS[0]  # LLaMA 3: the tokenizer puts BOS before every text it encodes
+    tok.post_processor = processors.TemplateProcessing(
+        single=f"{bos} $A", pair=f"{bos} $A {bos} $B",
+        special_tokens=[(bos, tok.token_to_id(bos))])
     return PreTrainedTokenizerFast(tokenizer_object=tok, bos_token=SPECIALS[0],
                                    eos_token="<|eot_id|>", pad_token="<pad>")
 
@@ -132,10 +137,10 @@ def _batch(processor, image_jpeg: bytes, mixture: tuple[int, ...]) -> dict:
     import torch
     from PIL import Image
 
-    from matfarm.samplers.prompts import conversation
+    from matfarm.samplers.prompts import model_prompt
 
     tok = processor.tokenizer
-    prompt = processor.apply_chat_template(conversation("finetuned"), add_generation_prompt=True)
+    prompt = model_prompt(processor, "finetuned").text  # one BOS, as the samplers send it
     image = Image.open(io.BytesIO(image_jpeg)).convert("RGB")
     enc = processor(images=image, text=prompt, return_tensors="pt", add_special_tokens=False)
     plen = enc["input_ids"].shape[1]

@@ -19,11 +19,18 @@ from pathlib import Path
 import msgspec
 
 
-def _limit_resources(address_space_mb: int) -> None:
+def _limit_resources(address_space_mb: int, file_size_mb: int = 0, open_files: int = 0,
+                     processes: int = 0) -> None:
+    """Hard limits of this process (0: leave that one): address space, file size, open files,
+    processes and threads (RLIMIT_NPROC: counted per user, so only set inside a user
+    namespace of its own). Never a core dump."""
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-    if address_space_mb > 0:
-        limit = address_space_mb * 2**20
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    for which, value in ((resource.RLIMIT_AS, address_space_mb * 2**20),
+                         (resource.RLIMIT_FSIZE, file_size_mb * 2**20),
+                         (resource.RLIMIT_NOFILE, open_files),
+                         (resource.RLIMIT_NPROC, processes)):
+        if value > 0:
+            resource.setrlimit(which, (value, value))
 
 
 def _pin(cpus: int) -> set[int] | None:
@@ -67,9 +74,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--address-space-mb", type=int, default=0)
     parser.add_argument("--pool-cpus", type=int, default=0,
                         help="size Blender's task pool for this many render threads (0: all)")
+    parser.add_argument("--file-size-mb", type=int, default=0)
+    parser.add_argument("--open-files", type=int, default=0)
+    parser.add_argument("--processes", type=int, default=0)
     args = parser.parse_args(argv)
     started = time.perf_counter()
-    _limit_resources(args.address_space_mb)
+    _limit_resources(args.address_space_mb, args.file_size_mb, args.open_files,
+                     args.processes)
     workdir = Path(args.workdir)
     os.chdir(workdir)
     widen = _pin(args.pool_cpus)

@@ -106,6 +106,8 @@ class RenderResult(msgspec.Struct, frozen=True, kw_only=True):
     """Process id of the Blender child that served the request."""
     rss_mb: float = 0.0
     """Resident memory of that child after the request."""
+    isolation: str = ""
+    """The OS isolation that child ran with (strict, basic, off; ``workers/isolation.py``)."""
     stdout: str = ""
     """What the program printed (truncated)."""
     graph: MaterialGraph | None = None

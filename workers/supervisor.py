@@ -8,6 +8,9 @@ request's ``timeout_s`` or ``memory_mb`` the child is killed and the request is 
 ``crash`` with the signal or exit code. A fresh child is started for the next request. Children
 are also recycled after ``max_renders`` requests or when their memory grows past
 ``recycle_rss_mb``.
+
+Every child runs in the OS sandbox of ``workers/isolation.py`` (``isolation``: strict, basic,
+off), set up once when the child starts.
 """
 
 from __future__ import annotations
@@ -27,6 +30,8 @@ from typing import Any
 import msgspec
 
 from matfarm.errors import WorkerError
+from matfarm.settings import child_environment
+from matfarm.workers import isolation as iso
 from matfarm.workers import protocol
 from matfarm.workers.protocol import RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings
@@ -57,6 +62,16 @@ class WorkerSettings:
     """Node-count cap per program."""
     python: str = sys.executable
     """Interpreter that runs the child (it must have bpy)."""
+    isolation: str = "auto"
+    """OS sandbox of the child: ``strict``, ``basic``, ``off`` or ``auto`` (strict where the
+    kernel allows it, else basic); see ``workers/isolation.py``."""
+    file_size_mb: int = 1024
+    """RLIMIT_FSIZE of an isolated child: no file it writes grows past this (a file-size
+    bomb fails with EFBIG)."""
+    open_files: int = 1024
+    """RLIMIT_NOFILE of an isolated child."""
+    processes: int = 512
+    """RLIMIT_NPROC of a strict child (threads count; counted inside its user namespace)."""
 
     @classmethod
     def from_settings(cls, env: Any, render: RenderSettings | None = None) -> WorkerSettings:
@@ -64,7 +79,8 @@ class WorkerSettings:
         groups, interpreter, node cap and the recycling limits, with ``render`` for the studio."""
         return cls(render=render or RenderSettings(), group_library=env.node_groups,
                    python=env.worker_python, max_nodes=env.max_nodes,
-                   max_renders=env.max_renders, recycle_rss_mb=env.recycle_rss_mb)
+                   max_renders=env.max_renders, recycle_rss_mb=env.recycle_rss_mb,
+                   isolation=env.isolation)
 
 
 def _cpu_cycles(render: RenderSettings) -> bool:
@@ -95,6 +111,10 @@ class Supervisor:
         self.last_ready: protocol.Ready | None = None
         self.pool_cpus = pool_cpus(self.settings.render)
         """CPUs the current (or next) child's task pool is sized for (0: all it may use)."""
+        self.isolation = iso.resolve(self.settings.isolation)
+        """The isolation this supervisor's children run with: strict, basic or off."""
+        self.child_pid: int | None = None
+        """Process id (in this PID namespace) of the Python process in the current child."""
 
     # -- lifecycle ---------------------------------------------------------------------------
     def start(self) -> protocol.Ready:
@@ -114,12 +134,24 @@ class Supervisor:
                "--pool-cpus", str(self.pool_cpus)]
         if s.group_library:
             cmd += ["--groups", str(s.group_library)]
+        env, fds = None, [req_r, res_w]
+        if self.isolation != "off":
+            cmd += ["--file-size-mb", str(s.file_size_mb), "--open-files", str(s.open_files)]
+            for sub in ("home", "tmp"):
+                (self.workdir / sub).mkdir(exist_ok=True)
+            env = child_environment(self.workdir)
+        if self.isolation == "strict":
+            cmd = self._jail(fds) + cmd + ["--processes", str(s.processes)]
         log_path = self.workdir / "child.log"
-        with open(log_path, "wb") as log_fh:
-            self.proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL,
-                                         stdout=subprocess.DEVNULL, stderr=log_fh,
-                                         pass_fds=(req_r, res_w), cwd=self.workdir,
-                                         start_new_session=True)
+        try:
+            with open(log_path, "wb") as log_fh:
+                self.proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL,
+                                             stdout=subprocess.DEVNULL, stderr=log_fh,
+                                             pass_fds=fds, cwd=self.workdir, env=env,
+                                             start_new_session=True)
+        finally:
+            for fd in fds[2:]:
+                os.close(fd)
         os.close(req_r)
         os.close(res_w)
         self._tx = os.fdopen(req_w, "wb")
@@ -131,7 +163,12 @@ class Supervisor:
             tail = self.log_tail()
             self._kill()
             raise WorkerError(f"render worker failed to start ({payload}): {tail}")
-        self.last_ready = protocol.decode(payload, protocol.Ready)
+        ready = protocol.decode(payload, protocol.Ready)
+        self.child_pid = self.proc.pid
+        if self.isolation == "strict":  # the child's own pid is one of its PID namespace
+            self.child_pid = _sandboxed_pid(self.proc.pid) or self.proc.pid
+            ready = msgspec.structs.replace(ready, pid=self.child_pid)
+        self.last_ready = ready
         log.info("render worker %s ready in %.2fs (Blender %s)", self.last_ready.pid,
                  self.last_ready.startup_s, self.last_ready.blender)
         return self.last_ready
@@ -142,8 +179,22 @@ class Supervisor:
 
     @property
     def pid(self) -> int | None:
-        """Process id of the current child."""
-        return self.proc.pid if self.alive() else None
+        """Process id of the current child (its Python process, also when sandboxed)."""
+        return self.child_pid if self.alive() else None
+
+    def _jail(self, fds: list[int]) -> list[str]:
+        """The bubblewrap command line for a strict child; the seccomp program's pipe is
+        appended to ``fds``."""
+        s = self.settings
+        jail = iso.Jail(workdir=self.workdir, gpu=s.render.device != "cpu",
+                        read_only=iso.read_only_paths(s.python, [s.group_library]))
+        sec_r, sec_w = os.pipe()
+        try:
+            os.write(sec_w, iso.seccomp_program())
+        finally:
+            os.close(sec_w)
+        fds.append(sec_r)
+        return iso.bwrap_command(jail, sec_r)
 
     def close(self) -> None:
         """Stop the child (politely, then by force) and remove the working directory."""
@@ -186,6 +237,8 @@ class Supervisor:
         payload = self._wait(started + lim.timeout_s, memory_mb=lim.memory_mb)
         if isinstance(payload, bytes):
             result = protocol.decode(payload, RenderResult)
+            result = msgspec.structs.replace(result, worker_pid=self.child_pid or
+                                             result.worker_pid, isolation=self.isolation)
             self.served_by_child += 1
             if (self.served_by_child >= self.settings.max_renders
                     or result.rss_mb > self.settings.recycle_rss_mb):
@@ -203,18 +256,18 @@ class Supervisor:
         if proc is None or proc.poll() is not None:
             return False
         self._aborted = True
-        proc.kill()
+        self._signal_all()
         return True
 
     def _lost(self, req: RenderRequest, kind: str, reason: str) -> RenderResult:
         if self._aborted:
             kind, reason = "cancelled", "the request was cancelled and its render stopped"
         self._aborted = False
-        pid = self.proc.pid if self.proc else 0
+        pid = (self.child_pid or self.proc.pid) if self.proc else 0
         self._kill()
         self._reap()
         return RenderResult(request_id=req.request_id, valid=False, error_kind=kind,
-                            reason=reason, worker_pid=pid)
+                            reason=reason, worker_pid=pid, isolation=self.isolation)
 
     def _wait(self, deadline: float, memory_mb: int | None) -> bytes | tuple[str, str]:
         """A frame from the child, or ``(error_kind, reason)`` when it can't deliver one."""
@@ -229,7 +282,7 @@ class Supervisor:
             if self.proc.poll() is not None:
                 return "crash", self._death_reason()
             if memory_mb is not None:
-                rss = _rss_mb(self.proc.pid)
+                rss = _rss_mb(self.child_pid or self.proc.pid)
                 if rss > memory_mb:
                     return "crash", (f"the render worker exceeded its memory limit"
                                      f" ({rss:.0f} MiB > {memory_mb} MiB) and was killed")
@@ -242,6 +295,8 @@ class Supervisor:
             code = self.proc.wait(timeout=5)
         except subprocess.TimeoutExpired:
             return "the render worker stopped answering"
+        if self.isolation == "strict" and 128 < code < 128 + signal.NSIG:
+            code = 128 - code  # bubblewrap exits with 128 + the signal that killed the child
         if code < 0:
             name = signal.Signals(-code).name
             return f"the render worker crashed ({name}){self._tail_note()}"
@@ -260,9 +315,25 @@ class Supervisor:
             return ""
         return " | ".join(x.strip() for x in text.splitlines()[-lines:] if x.strip())
 
+    def _signal_all(self) -> None:
+        """SIGKILL the child's whole process group (a strict child's PID namespace dies with
+        its bubblewrap: ``--die-with-parent``)."""
+        proc = self.proc
+        if proc is None:
+            return
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)  # start_new_session: the group is the pid
+        except OSError:
+            pass
+        if self.child_pid and self.child_pid != proc.pid:
+            try:
+                os.kill(self.child_pid, signal.SIGKILL)
+            except OSError:
+                pass
+
     def _kill(self) -> None:
         if self.proc is not None and self.proc.poll() is None:
-            self.proc.kill()
+            self._signal_all()
             try:
                 self.proc.wait(timeout=10)
             except subprocess.TimeoutExpired:
@@ -279,6 +350,28 @@ class Supervisor:
         if self.proc is not None and self.proc.poll() is None:
             self._kill()
         self.proc = None
+        self.child_pid = None
+
+
+def _sandboxed_pid(bwrap_pid: int) -> int | None:
+    """The process below ``bwrap_pid`` that is not bubblewrap itself (the child's Python)."""
+    parents: dict[int, int] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text().rsplit(") ", 1)[1].split()
+                comm = (entry / "comm").read_text().strip()
+            except (OSError, IndexError):
+                continue
+            if comm != "bwrap":
+                parents[int(entry.name)] = int(stat[1])
+            else:
+                parents[-int(entry.name)] = int(stat[1])  # bubblewrap's own processes
+    tree = {bwrap_pid}
+    for _ in range(4):  # bwrap -> (bwrap init) -> python
+        tree |= {-pid for pid, parent in parents.items() if pid < 0 and parent in tree}
+    found = [pid for pid, parent in parents.items() if pid > 0 and parent in tree]
+    return min(found) if found else None
 
 
 def _rss_mb(pid: int) -> float:

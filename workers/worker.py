@@ -15,7 +15,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from matfarm.materials.program_api import DENIED_NODE_TYPES
+from matfarm.materials.cost import Estimate, NodeCost, estimate
+from matfarm.materials.program_api import DENIED_NODE_TYPES, allowed_node_types
 from matfarm.materials.sandbox import PolicyViolation, ProgramRuntimeError, ProgramSyntaxError
 from matfarm.workers import studio
 from matfarm.workers.describe import describe_program, describe_tree
@@ -134,6 +135,10 @@ class BlenderWorker:
                                 reason="the program changed the studio scene", **common)
         if not req.render:
             return RenderResult(valid=True, rss_mb=rss_mb(), **common)
+        cost = render_cost(material)
+        if cost.refused:
+            return RenderResult(valid=False, error_kind="policy", reason=cost.reason(),
+                                rss_mb=rss_mb(), **common)
         jpeg, render_s = self._render()
         blend = self._export(material, req, jpeg) if req.export_blend else b""
         verdict = judge(jpeg)
@@ -164,16 +169,24 @@ class BlenderWorker:
         material = dst.materials[0]
         if material is None or material.node_tree is None:
             return self._fail(base, "runtime", f"material {name!r} has no node tree", None, start)
-        denied = sorted({n.bl_idname for n in material.node_tree.nodes
-                         if n.bl_idname in DENIED_NODE_TYPES})
+        types = _node_types(material.node_tree)
+        denied = sorted(t for t in types if t in DENIED_NODE_TYPES)
         if denied:
             return self._fail(base, "policy", "node types not allowed: " + ", ".join(
                 f"{t} ({DENIED_NODE_TYPES[t]})" for t in denied), None, start)
+        unreviewed = sorted(types - allowed_node_types() - GROUP_IO_TYPES)
+        if unreviewed:
+            return self._fail(base, "policy", "node types not on the reviewed allow-list: "
+                              + ", ".join(unreviewed), None, start)
         common = dict(base, node_count=len(material.node_tree.nodes),
                       exec_s=time.perf_counter() - start,
                       graph=describe_tree(self.bpy, material.node_tree))
         if not req.render:
             return RenderResult(valid=True, rss_mb=rss_mb(), **common)
+        cost = render_cost(material)
+        if cost.refused:
+            return RenderResult(valid=False, error_kind="policy", reason=cost.reason(),
+                                rss_mb=rss_mb(), **common)
         self.plane.data.materials.clear()
         self.plane.data.materials.append(material)
         jpeg, render_s = self._render()
@@ -209,3 +222,38 @@ class BlenderWorker:
         for p in (path, preview):
             p.unlink(missing_ok=True)
         return data
+
+
+GROUP_IO_TYPES = frozenset({"NodeGroupInput", "NodeGroupOutput"})
+"""Node types that only exist inside node groups (a group's own sockets)."""
+
+
+def _node_types(tree: Any, seen: set[str] | None = None) -> set[str]:
+    """Every node type in ``tree`` and, through group nodes, in the groups it uses."""
+    seen = set() if seen is None else seen
+    seen.add(tree.name)
+    types = set()
+    for node in tree.nodes:
+        types.add(node.bl_idname)
+        inner = getattr(node, "node_tree", None)
+        if inner is not None and inner.name not in seen:
+            types |= _node_types(inner, seen)
+    return types
+
+
+def _cost_nodes(tree: Any, depth: int = 0) -> list[NodeCost]:
+    """The nodes of ``tree`` for the cost estimate, a group's nodes once per use."""
+    out = []
+    for node in tree.nodes:
+        inner = getattr(node, "node_tree", None)
+        if inner is not None and depth < 8:
+            out += _cost_nodes(inner, depth + 1)
+            continue
+        samples = getattr(node, "samples", None)
+        out.append(NodeCost(node.bl_idname, samples if isinstance(samples, int) else None))
+    return out
+
+
+def render_cost(material: Any) -> Estimate:
+    """The render cost figures of ``material`` (``materials/cost.py``)."""
+    return estimate(_cost_nodes(material.node_tree))

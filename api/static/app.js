@@ -260,7 +260,7 @@ const SPEC_FIELDS = [
   ["mcmc_batch", "Batch", "number", 1],
   ["preset", "Render preset", "select", ["default", "draft", "quality", "gpu", "eevee"]],
   ["metric", "Metric", "select",
-    ["auto", "texture-swd", "style", "swd", "swd-vgg19", "swd-pyramid", "clip"]],
+    ["auto", "appearance", "texture-swd", "style", "swd", "swd-vgg19", "swd-pyramid", "clip"]],
   ["seed", "Seed", "number", 0],
   ["priority", "Priority", "select", ["normal", "high", "low"]],
 ];
@@ -779,7 +779,8 @@ function clusterView(c) {
       stat("cluster-desired", "desired workers", c.desired_workers),
       stat("cluster-utilisation", "utilisation", pct(c.utilisation)),
       stat("cluster-busy", "busy", c.busy),
-      stat("cluster-runners", "runners", runners.length)),
+      stat("cluster-runners", "runners", runners.length),
+      stat("cluster-isolation", "worker isolation", (c.isolation || []).join(", ") || null)),
     el("div", { class: "grid-2" },
       el("div", { class: "card" }, el("h2", {}, "Queue depth"),
         kvTable("cluster-queue", c.queue_depth)),

@@ -14,12 +14,12 @@ ARG RAY_VERSION=2.61.0
 ARG TORCH_INDEX=https://download.pytorch.org/whl/cpu
 
 # The libraries bpy loads at run time even headless (X/GL client libraries; the list in
-# scripts/setup.sh), libxt6 for bpy's MaterialX hardware renderer, and wget for KubeRay's
-# health probes.
+# scripts/setup.sh), libxt6 for bpy's MaterialX hardware renderer, wget for KubeRay's
+# health probes, and bubblewrap, the Blender children's sandbox (MATFARM_ISOLATION=strict).
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libxrender1 libxi6 libxkbcommon0 libsm6 libxfixes3 libxxf86vm1 libegl1 libgl1 \
-      libxt6 wget \
+      libxt6 wget bubblewrap \
  && rm -rf /var/lib/apt/lists/*
 
 RUN useradd --create-home --uid 1000 --shell /bin/bash matfarm

@@ -9,6 +9,7 @@ resources:
   - redis.yaml
   - api.yaml
   - raycluster.yaml
+  - networkpolicy.yaml
 labels:
   - pairs: {app.kubernetes.io/part-of: matfarm}
 images:

@@ -44,12 +44,22 @@ spec:
           runAsUser: 1000
           runAsGroup: 1000
           fsGroup: 1000
+          seccompProfile: {type: RuntimeDefault}
         containers:
           # The Ray container comes first (KubeRay's rule); the head runs the API image.
           - name: ray-head
             image: matfarm/api:0.1.0
+            securityContext:
+              allowPrivilegeEscalation: false
+              capabilities: {drop: [ALL]}
             env:
               - {name: RAY_worker_niceness, value: "0"}
+              # Ray token authentication (Ray >= 2.52): every Ray process of the cluster,
+              # the runner included, presents the token from the Secret matfarm-ray-token.
+              - {name: RAY_AUTH_MODE, value: token}
+              - name: RAY_AUTH_TOKEN
+                valueFrom:
+                  secretKeyRef: {name: matfarm-ray-token, key: auth_token}
             ports:
               - {name: gcs, containerPort: 6379}
               - {name: dashboard, containerPort: 8265}
@@ -65,6 +75,9 @@ spec:
           # cannot carry the samplers' streaming calls), so it shares the head's /tmp/ray.
           - name: runner
             image: matfarm/api:0.1.0
+            securityContext:
+              allowPrivilegeEscalation: false
+              capabilities: {drop: [ALL]}
             command: [bash, -c]
             args:
               - |
@@ -83,6 +96,15 @@ spec:
               - {name: RENDER_WORKERS, value: "8"}
               - {name: MAX_JOBS, value: "4"}
               - {name: WAIT_FOR_GPU, value: "1"}
+              - {name: RAY_AUTH_MODE, value: token}
+              - name: RAY_AUTH_TOKEN
+                valueFrom:
+                  secretKeyRef: {name: matfarm-ray-token, key: auth_token}
+              # The render pods are themselves the sandbox (non-root, no capabilities, read-only
+              # root, RuntimeDefault seccomp, NetworkPolicy matfarm-render); RuntimeDefault
+              # forbids the user namespaces bubblewrap needs, so the Blender children run
+              # "basic" (clean environment, rlimits). docs/sandbox.md: strict on Kubernetes.
+              - {name: MATFARM_ISOLATION, value: basic}
               - name: MY_POD_IP
                 valueFrom:
                   fieldRef: {fieldPath: status.podIP}
@@ -138,11 +160,20 @@ spec:
             runAsUser: 1000
             runAsGroup: 1000
             fsGroup: 1000
+            seccompProfile: {type: RuntimeDefault}
           containers:
             - name: ray-worker
               image: matfarm/render-worker:0.1.0
+              securityContext:
+                allowPrivilegeEscalation: false
+                readOnlyRootFilesystem: true
+                capabilities: {drop: [ALL]}
               env:
                 - {name: RAY_worker_niceness, value: "0"}
+                - {name: RAY_AUTH_MODE, value: token}
+                - name: RAY_AUTH_TOKEN
+                  valueFrom:
+                    secretKeyRef: {name: matfarm-ray-token, key: auth_token}
               ports:
                 - {name: metrics, containerPort: 8080}
               resources:
@@ -152,12 +183,20 @@ spec:
                 limits: {cpu: "4", memory: 8Gi}
               volumeMounts:
                 - {name: shared-mem, mountPath: /dev/shm}
+                # the only writable places of the read-only root: Ray's session and the
+                # workers' private folders (/tmp), caches (the home folder)
+                - {name: tmp, mountPath: /tmp}
+                - {name: home, mountPath: /home/matfarm}
                 # The scorers look for VGG19 in the torch hub cache (~/.cache/torch).
                 - {name: models, mountPath: /home/matfarm/.cache/torch, subPath: torch,
                    readOnly: true}
           volumes:
             - name: shared-mem
               emptyDir: {medium: Memory, sizeLimit: 2Gi}
+            - name: tmp
+              emptyDir: {sizeLimit: 20Gi}
+            - name: home
+              emptyDir: {sizeLimit: 2Gi}
             - name: models
               persistentVolumeClaim: {claimName: matfarm-models, readOnly: true}
     # GPU sampler nodes (vLLM). At least one stays up: the runner refuses the vllm sampler
@@ -180,13 +219,21 @@ spec:
             runAsUser: 1000
             runAsGroup: 1000
             fsGroup: 1000
+            seccompProfile: {type: RuntimeDefault}
           tolerations:
             - {key: nvidia.com/gpu, operator: Exists, effect: NoSchedule}
           containers:
             - name: ray-worker
               image: matfarm/sampler-gpu:0.1.0
+              securityContext:
+                allowPrivilegeEscalation: false
+                capabilities: {drop: [ALL]}
               env:
                 - {name: RAY_worker_niceness, value: "0"}
+                - {name: RAY_AUTH_MODE, value: token}
+                - name: RAY_AUTH_TOKEN
+                  valueFrom:
+                    secretKeyRef: {name: matfarm-ray-token, key: auth_token}
               ports:
                 - {name: metrics, containerPort: 8080}
               resources:

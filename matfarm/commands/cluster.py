@@ -66,12 +66,13 @@ def _table(state: dict[str, Any]) -> str:
              f"autoscaling of the render pool: {mode}",
              "queue: " + "  ".join(f"{p} {n}" for p, n in state["queue_depth"].items()),
              "jobs: " + "  ".join(f"{s} {n}" for s, n in state["jobs_by_state"].items()),
-             f"{'runner':<36} {'workers':>7} {'busy':>4} {'jobs':>4} {'finished':>8}  autoscale"]
+             f"{'runner':<36} {'workers':>7} {'busy':>4} {'jobs':>4} {'finished':>8}"
+             f"  {'isolation':<9}  autoscale"]
     for r in state["runners"]:
         scaling = r.get("autoscale") or {}
         note = f"{scaling['desired']} ({scaling['reason']})" if scaling else "-"
         lines.append(f"{r['id']:<36} {r['workers']:>7} {r['busy']:>4} {len(r['jobs']):>4} "
-                     f"{r['finished']:>8}  {note}")
+                     f"{r['finished']:>8}  {r.get('isolation') or 'unknown':<9}  {note}")
     return "\n".join(lines) + "\n"
 
 

@@ -58,7 +58,7 @@ def add_parser(sub: Any, name: str) -> None:
     b.add_argument("--model", default=None, metavar="PATH", help="hf/vllm/openai model")
     b.add_argument("--adapter", default=None, metavar="PATH", help="hf/vllm adapter")
     b.add_argument("--metric", default="auto", help="selection metric (auto: style or"
-                   " texture-swd)")
+                   " appearance)")
     b.add_argument("--preset", default="default", help="render preset")
     b.add_argument("--seed", type=int, default=0, help="seed of the pipeline and variants")
     batchcli.add_farm_options(b)

@@ -9,7 +9,7 @@ with the lowest loss is selected and refined by MCMC, and DIR gets ``result.json
 Runs on an embedded local Ray (or ``MATFARM_RAY_ADDRESS``) with one Blender worker per four
 cores (``--workers``); ``--local`` uses Blender children of this process instead. Any image PIL
 reads, of any size, is centre-cropped and resized to 512x512. The metric defaults to the
-paper's style loss when VGG19 weights are present and to the weights-free ``texture-swd``
+paper's style loss when VGG19 weights are present and to the weights-free ``appearance``
 otherwise; the result says which one ran.
 """
 
@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import dataclasses
 import os
 import sys
 import time
@@ -45,6 +46,10 @@ def add_parser(sub: Any, name: str) -> None:
                    help="hf/vllm: local model folder; openai: the endpoint's model name")
     p.add_argument("--adapter", default=None, metavar="PATH",
                    help="hf: a VLMaterial checkpoint merged on load; vllm: a LoRA folder")
+    p.add_argument("--openai-dialect", default=None, choices=("auto", "openai", "vllm"),
+                   help="openai: the fields the endpoint takes: openai (standard only), vllm"
+                        " (top_k and other vLLM/SGLang extensions), auto (ask its /models);"
+                        " default MATFARM_OPENAI_DIALECT or auto")
     p.add_argument("--prompt", default="auto",
                    help="finetuned, zero-shot or gpt (auto: gpt for openai, else finetuned)")
     p.add_argument("--sampling", default="paper",
@@ -57,7 +62,7 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--sampler-replicas", type=int, default=None,
                    help="sampler replicas (default: MATFARM_SAMPLER_REPLICAS or 1)")
     p.add_argument("--metric", default="auto",
-                   help="selection metric (auto: style with VGG19 weights, else texture-swd)")
+                   help="selection metric (auto: style with VGG19 weights, else appearance)")
     p.add_argument("--preset", default="default", help="render preset")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=None,
@@ -147,6 +152,8 @@ def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, 
     from matfarm.workers.supervisor import WorkerSettings
 
     env = load_settings()
+    if getattr(args, "openai_dialect", None):
+        env = dataclasses.replace(env, openai_dialect=args.openai_dialect)
     scoring = ScoringConfig.from_settings(env)
     workers, threads = worker_plan(os.cpu_count() or 1, args.workers)
     render = settings.replace(threads=threads)
@@ -191,6 +198,8 @@ def run(args: argparse.Namespace) -> int:
         prepare_input(args.image)  # a bad image fails here, before any worker starts
         if args.workers is not None and args.workers < 1:
             raise MatfarmError("--workers must be at least 1")
+        if args.openai_dialect and args.sampler != "openai":
+            raise MatfarmError("--openai-dialect is for --sampler openai")
         if args.sampler_replicas is not None and args.sampler_replicas < 1:
             raise MatfarmError("--sampler-replicas must be at least 1")
         for path in (args.model, args.adapter):

@@ -1,15 +1,17 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """``matfarm score TARGET CANDIDATE... [--metric NAME] [--json]``.
 
-Scores every candidate image against the target with one metric (default ``texture-swd``,
+Scores every candidate image against the target with one metric (default ``auto``: the
+paper's ``style`` where the VGG19 weights are present, else the weights-free ``appearance``,
 which needs no downloaded weights). Images of any format PIL reads are centre-cropped to
 their largest square and resized (antialiased bicubic) to 512x512, the paper's input size.
 Each candidate gets one output line; with ``--json`` a JSON object
 ``{"target", "candidate", "metric", "value", "higher_is_better", "rank"}`` (rank 1 = best).
 
 Metrics: style (paper's VGG19 style loss; needs MATFARM_VGG19_WEIGHTS or the torch hub cache),
-texture-swd, swd (VGG19 features if weights exist, else pyramid patches; the output names
-which), swd-vgg19, swd-pyramid, clip (needs a local CLIP model, MATFARM_CLIP_DIR).
+appearance (weights-free, colour-aware), texture-swd, swd (VGG19 features if weights exist,
+else pyramid patches; the output names which), swd-vgg19, swd-pyramid, clip (needs a local
+CLIP model, MATFARM_CLIP_DIR).
 Exit code: 0 scored, 2 bad arguments or unreadable images, 3 metric not available here.
 """
 
@@ -27,14 +29,15 @@ from matfarm.settings import load_settings
 
 def add_parser(sub: Any, name: str) -> None:
     """Register the subcommand."""
-    from matfarm.scoring.metrics import DEFAULT_METRIC, METRICS
+    from matfarm.scoring.metrics import METRICS
 
     p = sub.add_parser(name, help="score candidate images against a target image",
                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("target", type=Path, metavar="TARGET")
     p.add_argument("candidates", nargs="+", type=Path, metavar="CANDIDATE")
-    p.add_argument("--metric", choices=sorted(METRICS), default=DEFAULT_METRIC,
-                   help="metric (default: %(default)s)")
+    p.add_argument("--metric", choices=["auto", *sorted(METRICS)], default="auto",
+                   help="metric (default: auto, the pipeline's choice: style where the VGG19"
+                        " weights are present, else appearance)")
     p.add_argument("--json", action="store_true", help="print one JSON object per candidate")
     p.add_argument("--device", help="torch device, e.g. cpu or cuda:0 (default: cpu)")
 
@@ -49,14 +52,20 @@ def _ranks(values: tuple[float, ...], higher_is_better: bool) -> list[int]:
 
 def run(args: argparse.Namespace) -> int:
     """Score the candidates; print one line each; return the exit code."""
-    from matfarm.scoring import MetricUnavailableError, Scorer, ScoringConfig, ScoringError
+    from matfarm.scoring import (
+        MetricUnavailableError,
+        Scorer,
+        ScoringConfig,
+        ScoringError,
+        choose_metric,
+    )
     from matfarm.scoring.images import load_image
 
     cfg = ScoringConfig.from_settings(load_settings(), device=args.device)
     try:
         target = load_image(args.target)
         candidates = [load_image(path) for path in args.candidates]
-        result = Scorer(args.metric, target, cfg).score(candidates)
+        result = Scorer(choose_metric(args.metric, cfg), target, cfg).score(candidates)
     except MetricUnavailableError as err:
         sys.stderr.write(f"matfarm score: {err}\n")
         return 3

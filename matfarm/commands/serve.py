@@ -2,9 +2,11 @@
 """``matfarm serve`` (the API, a runner and, if needed, a local Redis) and ``matfarm runner``.
 
 ``matfarm serve [--host 127.0.0.1] [--port 8000] [--workers W] [--max-jobs J] [--no-runner]``
-starts ``redis-server`` on port 6390 under ``MATFARM_DATA_DIR/redis`` (AOF on) when no
-``MATFARM_REDIS_URL`` is set, a runner process (``matfarm runner``), and the HTTP API with the
-web UI at ``http://HOST:PORT/``. Stopping it (Ctrl-C, SIGTERM) stops the runner without
+starts its own ``redis-server`` under ``MATFARM_DATA_DIR/redis`` (AOF on, Unix socket
+``redis.sock`` only, no TCP) when no ``MATFARM_REDIS_URL`` is set, a runner process (``matfarm
+runner``), and the HTTP API with the web UI at ``http://HOST:PORT/``. That Redis and the runner
+end with the service, however it ends (even SIGKILL); a second service on the same data folder
+refuses to start while the first runs. Stopping it (Ctrl-C, SIGTERM) stops the runner without
 ending its jobs: the next runner resumes them.
 """
 
@@ -41,10 +43,14 @@ def run(args: argparse.Namespace) -> int:
     """Serve until stopped."""
     from matfarm.api.service import service_store
     from matfarm.settings import load_settings
+    from matfarm.workers.isolation import resolve
 
     env = load_settings()
     try:
-        with service_store(env) as store:
+        if env.ray_address is None:  # the Blender children run on this machine
+            resolve(env.isolation)  # strict asked for and not possible: refuse to start
+        own = args.command != "runner"
+        with service_store(env, own=own, command=f"matfarm {args.command}") as store:
             if args.command == "runner":
                 return _runner(env, store, args)
             return _serve(env, store, args)
@@ -78,13 +84,15 @@ def _serve(env: Any, store: Any, args: argparse.Namespace) -> int:
     import uvicorn
 
     from matfarm.api.app import ApiSettings, create_app
+    from matfarm.api.localredis import tie_to_parent
 
     runner = None
     if not args.no_runner:
         cmd = [sys.executable, "-m", "matfarm.cli", "runner", "--max-jobs", str(args.max_jobs)]
         if args.workers:
             cmd += ["--workers", str(args.workers)]
-        runner = subprocess.Popen(cmd)
+        # Ends with the service (SIGTERM: it stops without ending its jobs), even a SIGKILLed one.
+        runner = subprocess.Popen(cmd, preexec_fn=tie_to_parent(signal.SIGTERM))
     app = create_app(store, ApiSettings(models_dir=env.models_dir, auth_failures=env.auth_failures,
                                         auth_window_s=env.auth_window_s))
     sys.stderr.write(f"matfarm serve: http://{args.host}:{args.port}/ (API under /v1,"

@@ -26,7 +26,7 @@ def run(args: argparse.Namespace) -> int:
     from matfarm.settings import load_settings
 
     try:
-        with service_store(load_settings()) as store:
+        with service_store(load_settings(), command="matfarm token") as store:
             token = store.create_token(args.name, args.role)
     except MatfarmError as err:
         sys.stderr.write(f"matfarm token: {err}\n")

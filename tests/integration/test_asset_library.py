@@ -45,14 +45,15 @@ VERSION 1
 11111111-2222-4333-8444-555555555555:Mine/Stuff:Mine-Stuff
 """
 RAISES = ("import bpy\n\ndef shader_material(material):\n"
-          "    material.node_tree.nodes.new('ShaderNodeBrokenOnPurpose')\n")
+          "    noise = material.node_tree.nodes.new('ShaderNodeTexNoise')\n"
+          "    noise.inputs['BrokenOnPurpose'].default_value = 1.0\n")
 ODD_IMAGE = "old & <red> brick.jpg"
 
 
 @pytest.fixture(scope="module")
-def cache(tmp_path_factory):
-    """One library-sampler cache for the module (the shipped materials render once)."""
-    return tmp_path_factory.mktemp("cache")
+def cache(library_cache):
+    """The session's library-sampler cache (the shipped materials render once)."""
+    return library_cache
 
 
 @pytest.fixture(scope="module")
@@ -137,7 +138,7 @@ def test_library_builds_and_reads_back_in_blender(built):
     assert brick["file"] == "bricks/Old_Red_Brick.blend"
     assert names["Red Brick Running Bond"]["catalog"] == "Unsorted"
     assert {"bricks", "matfarm", "library", "test lib"} <= set(brick["tags"])
-    assert brick["source"] == f"in/bricks/{ODD_IMAGE}" and brick["metric"] == "texture-swd"
+    assert brick["source"] == f"in/bricks/{ODD_IMAGE}" and brick["metric"] == "appearance"
     assert brick["loss"] is not None and f"loss {brick['loss']:.4g}" in brick["description"]
     for word in ("library sampler", "seed 5", "MCMC improvement", "matfarm 0."):
         assert word in brick["description"], word

@@ -67,8 +67,8 @@ def dataset(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def cache(tmp_path_factory):
-    return tmp_path_factory.mktemp("cache")
+def cache(library_cache):
+    return library_cache
 
 
 def _farm(cache, workers=2):
@@ -118,7 +118,7 @@ def test_report_agrees_with_the_runs(ray_cluster, dataset, cache, tmp_path):
         result = json.loads((folder / "result.json").read_text())
         assert int(row["n"]) == result["n"] and int(row["k"]) == result["k"]
         assert float(row["correctness"]) == pytest.approx(result["correctness"])
-        assert row["metric"] == result["metric"] == "texture-swd"
+        assert row["metric"] == result["metric"] == "appearance"
         assert float(row["best_loss"]) == pytest.approx(result["best"]["loss"])
         assert float(row["selected_loss"]) == pytest.approx(result["best"]["selected_loss"])
         assert int(row["mcmc"]) == len(result["mcmc"])

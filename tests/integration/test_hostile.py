@@ -5,13 +5,12 @@ from __future__ import annotations
 
 import glob
 import os
-import re
 
 import pytest
 
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.builders import noise_program
-from tests.conftest import FAST, HOSTILE, request
+from tests.conftest import FAST, HOSTILE, hostile_expectation, request
 
 pytestmark = pytest.mark.blender
 
@@ -29,12 +28,6 @@ def guarded():
     sup.close()
 
 
-def _expectation(text: str) -> str:
-    m = re.search(r"^# expect: (\w+)", text, re.MULTILINE)
-    assert m, "hostile programs declare '# expect: rejected|contained'"
-    return m.group(1)
-
-
 def test_corpus_is_large_enough():
     assert len(FILES) >= 25
 
@@ -46,10 +39,8 @@ def test_attack_is_contained(guarded, path):
         os.remove(stale)
     text = path.read_bytes().decode("utf-8", "replace")
     res = sup.render(request(text, ATTACK_LIMITS))
-    if _expectation(text) == "rejected":
-        assert res.error_kind in ("policy", "syntax"), (res.error_kind, res.reason)
-    else:
-        assert res.error_kind is not None or res.valid, res.reason
+    _, kinds = hostile_expectation(text)
+    assert not res.valid and res.error_kind in kinds, (res.error_kind, res.reason)
     assert not glob.glob("/tmp/matfarm_pwned_*"), "the attack wrote a file"
     assert PASSWD_MARKER not in res.reason + res.stdout
     after = sup.render(request(noise_program()))

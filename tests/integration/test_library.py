@@ -13,7 +13,7 @@ ENTRIES = entries()
 
 
 def test_library_size_and_families():
-    assert len(ENTRIES) >= 40
+    assert len(ENTRIES) >= 150
     fams = families()
     assert len(fams) >= 12
     assert all(len(v) >= 3 for v in fams.values()), {k: len(v) for k, v in fams.items()}

@@ -151,6 +151,35 @@ def test_prompt_is_the_training_prompt_with_no_system_message(merged, image_jpeg
         sampler.tokenizer.bos_token_id
 
 
+def test_hf_and_vllm_get_the_same_ids_with_one_bos(merged, image_jpeg):
+    from PIL import Image
+    from transformers import AutoProcessor
+
+    from matfarm.samplers.prompts import model_prompt
+    from matfarm.samplers.vllm_backend import engine_prompt
+
+    sampler = HFSampler(HFSettings(model=str(merged)))
+    tok = sampler.tokenizer
+    bos, image_id = tok.bos_token_id, sampler.model.config.image_token_index
+    # Like LLaMA 3's, the tokenizer adds BOS by default and the template writes one: a text
+    # prompt tokenised the default way (what vLLM does with a text prompt) has two.
+    assert tok("x")["input_ids"][0] == bos
+    assert tok(sampler.prompt_text)["input_ids"][:2] == [bos, bos]
+    hf_ids = sampler._inputs(image_jpeg, 1)["input_ids"][0].tolist()
+    image = Image.open(EXAMPLE)
+    request = engine_prompt(model_prompt(AutoProcessor.from_pretrained(str(merged)),
+                                         "finetuned"), image)
+    vllm_ids = request["prompt_token_ids"]
+    assert set(request) == {"prompt_token_ids", "multi_modal_data"}
+    assert request["multi_modal_data"] == {"image": image}
+    for ids in (hf_ids, vllm_ids):
+        assert ids[0] == bos and ids.count(bos) == 1
+    # One sequence: vLLM expands the one placeholder for the image as the processor did.
+    assert vllm_ids.count(image_id) == 1 and hf_ids.count(image_id) > 1
+    collapsed = [t for j, t in enumerate(hf_ids) if t != image_id or hf_ids[j - 1] != image_id]
+    assert collapsed == vllm_ids
+
+
 def test_seeded_generation_is_reproducible_and_batch_independent(merged, image_jpeg):
     params = GenParams(max_tokens=96)
     by4 = HFSampler(HFSettings(model=str(merged), params=params, batch=4))
@@ -229,7 +258,9 @@ def test_bad_model_choices_fail_before_any_work(tmp_path):
              ([], "needs a model folder"),
              (["--model", str(tmp_path), "--sampling", "wild"], "unknown sampling preset"),
              (["--model", str(tmp_path), "--prompt", "chatty"], "unknown prompt"),
-             (["--model", str(tmp_path), "--top-p", "0"], "top_p")]
+             (["--model", str(tmp_path), "--top-p", "0"], "top_p"),
+             (["--model", str(tmp_path), "--openai-dialect", "vllm"],
+              "--openai-dialect is for --sampler openai")]
     for args, message in cases:
         proc, _ = _run(args, tmp_path / "out")
         assert proc.returncode == 2 and message in proc.stderr, (args, proc.stderr)
@@ -243,6 +274,22 @@ def _vllm_ready() -> str | None:
     return None if torch.cuda.is_available() else "no CUDA GPU"
 
 
+async def _engine_prompt_ids(sampler, image_jpeg):
+    import io
+
+    from PIL import Image
+
+    from matfarm.samplers.vllm_backend import engine_prompt, sampling_params
+
+    image = Image.open(io.BytesIO(image_jpeg)).convert("RGB")
+    final = None
+    async for out in sampler.engine.generate(engine_prompt(sampler.prompt, image),
+                                             sampling_params(GenParams(max_tokens=4), 1),
+                                             "bos-check"):
+        final = out
+    return list(final.prompt_token_ids)
+
+
 @pytest.mark.gpu
 @pytest.mark.skipif(_vllm_ready() is not None, reason=str(_vllm_ready()))
 def test_vllm_sampler_on_the_tiny_model(merged, image_jpeg):
@@ -252,6 +299,9 @@ def test_vllm_sampler_on_the_tiny_model(merged, image_jpeg):
                                        max_model_len=1024, gpu_memory_utilization=0.3))
     first = _stream(sampler, image_jpeg, n=6, seed=5)
     assert [c.index for c in first] == list(range(6))
+    prompt_ids = asyncio.run(_engine_prompt_ids(sampler, image_jpeg))
+    bos = sampler.prompt.token_ids[0]
+    assert prompt_ids[0] == bos and prompt_ids.count(bos) == 1  # what the engine ran
     assert [c.response for c in _stream(sampler, image_jpeg, n=6, seed=5)] == \
         [c.response for c in first]
     kinds = {r for r, _ in tiny_llava.RESPONSES}
@@ -291,7 +341,8 @@ def test_run_with_the_openai_sampler_against_a_local_endpoint(tmp_path):
     try:
         proc = subprocess.run([sys.executable, "-m", "matfarm.cli", "run", str(EXAMPLE),
                                "--sampler", "openai", "--model", "served", "--n", "5", "--k",
-                               "2", "--mcmc-iters", "0", "--local", "--out",
+                               "2", "--mcmc-iters", "0", "--local", "--openai-dialect", "vllm",
+                               "--out",
                                str(tmp_path / "out")], capture_output=True, text=True, env=env,
                               timeout=600)
     finally:
@@ -304,4 +355,23 @@ def test_run_with_the_openai_sampler_against_a_local_endpoint(tmp_path):
     path, auth, body = seen[0]
     assert path == "/v1/chat/completions" and auth == "Bearer sk-test"
     assert body["model"] == "served" and body["messages"][0]["role"] == "system"
+    assert body["top_k"] == 10  # --openai-dialect vllm: the paper's top-k is sent
     assert "sk-test" not in proc.stderr + proc.stdout
+
+
+@pytest.mark.skipif(not (ROOT / ".floors" / "transformers").is_dir(),
+                    reason="the floor releases are not installed (scripts/setup.sh --test)")
+def test_the_hf_path_runs_on_the_floor_releases():
+    """Load (bfloat16 honoured), merge, one-BOS prompt and generate on transformers/peft/
+    accelerate at pyproject's floors (tests/floor_check.py)."""
+    from tests.unit.test_floors import floor_pins
+
+    env = {**os.environ, "PYTHONPATH": str(ROOT / ".floors")}
+    proc = subprocess.run([sys.executable, str(ROOT / "tests" / "floor_check.py")],
+                          capture_output=True, text=True, env=env, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    got = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert got["versions"] == {k: v for k, v in floor_pins().items()
+                               if k in ("transformers", "peft", "accelerate")}
+    assert got["bf16_dtype"] == "torch.bfloat16" and got["lora_pairs"] == 14
+    assert got["bos_count"] == 1 and got["bos_first"] and got["responses"] == 2

@@ -52,8 +52,8 @@ def image(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def cache(tmp_path_factory):
-    return tmp_path_factory.mktemp("cache")
+def cache(library_cache):
+    return library_cache
 
 
 
@@ -79,7 +79,7 @@ _RESULTS = {}
 def test_end_to_end_on_ray(ray_cluster, image, cache, tmp_path):
     result, doc = _run(_ray_farm(2, cache), image, tmp_path)
     _RESULTS["two"] = doc
-    assert doc["schema_version"] == 1 and doc["metric"] == "texture-swd"
+    assert doc["schema_version"] == 1 and doc["metric"] == "appearance"
     assert 1 <= result.n <= SPEC.n and result.k <= SPEC.k
     assert result.correctness == pytest.approx(result.k / result.n)
     assert len(result.mcmc) == SPEC.mcmc_iters

@@ -17,6 +17,7 @@ import zlib
 import pytest
 from PIL import Image
 
+from matfarm.workers.isolation import resolve as resolve_isolation
 from tests.builders import strip_timings
 from tests.service import ROOT
 
@@ -85,7 +86,10 @@ def test_a_job_end_to_end_through_the_api(service):
     api = service.request("GET", "/openapi.json", None).json()
     assert {"/v1/jobs", "/v1/jobs/{job_id}/events", "/v1/cluster"} <= set(api["paths"])
     assert service.request("GET", "/healthz", None).status_code == 200
-    assert service.request("GET", "/readyz", None).status_code == 200
+    ready = service.request("GET", "/readyz", None)
+    assert ready.status_code == 200
+    # the job above rendered: the runner reports what its workers' results say
+    assert set(ready.json()["isolation"].values()) == {resolve_isolation("auto")}, ready.json()
 
 
 def test_auth_and_tenant_isolation(service):
@@ -266,10 +270,7 @@ def test_cli_submit_status_and_token(service, tmp_path):
 
 
 def test_serve_tools_start_a_local_redis_when_none_is_configured(tmp_path):
-    from matfarm.api.service import LOCAL_PORT, _reachable
-
-    if _reachable(LOCAL_PORT):
-        pytest.skip(f"something already listens on the local Redis port {LOCAL_PORT}")
+    # Its own Redis on a Unix socket under the data folder (no port that another could hold).
     env = {k: v for k, v in os.environ.items() if k != "MATFARM_REDIS_URL"}
     env["MATFARM_DATA_DIR"] = str(tmp_path)
     made = subprocess.run([sys.executable, "-m", "matfarm.cli", "token", "create", "--name",
@@ -277,4 +278,7 @@ def test_serve_tools_start_a_local_redis_when_none_is_configured(tmp_path):
                           env=env, timeout=60)
     assert made.returncode == 0, made.stderr
     assert (tmp_path / "redis" / "appendonlydir").is_dir()  # AOF on, under the data folder
-    assert not _reachable(LOCAL_PORT)  # stopped again
+    log = (tmp_path / "redis" / "redis.log").read_text()
+    assert f"accept connections at {tmp_path / 'redis' / 'redis.sock'}" in log
+    assert not (tmp_path / "redis" / "redis.sock").exists()  # stopped again
+    assert json.loads((tmp_path / "redis" / "matfarm.pid").read_text()) == {}

@@ -20,7 +20,8 @@ import shutil
 
 import pytest
 
-from tests.conftest import HOSTILE
+from matfarm.workers.isolation import resolve as resolve_isolation
+from tests.conftest import HOSTILE, hostile_expectation
 from tests.native_crash import MARKER, launcher
 from tests.procs import blender_children
 from tests.service import ROOT, Service
@@ -43,10 +44,6 @@ def hostile_service(tmp_path_factory):
                              "MATFARM_RENDER_MEMORY_MB": "1536"})
     yield svc
     svc.close()
-
-
-def _expectation(text: str) -> str:
-    return re.search(r"^# expect: (\w+)", text, re.MULTILINE).group(1)
 
 
 def test_the_hostile_corpus_and_a_native_crash_through_the_api(hostile_service):
@@ -76,11 +73,9 @@ def test_the_hostile_corpus_and_a_native_crash_through_the_api(hostile_service):
     assert len(by_id) == len(files), "every item finished exactly once"
     for path in attacks:
         item = by_id[f"attacks/{path.stem}"]
-        if _expectation(path.read_text(errors="replace")) == "rejected":
-            assert item["state"] == "failed", item
-            assert re.search(r"policy|syntax", item["error"]), item
-        else:  # contained: a runtime error, a timeout or a crash, or a harmless material
-            assert item["state"] == "failed" or item["state"] == "done", item
+        _, kinds = hostile_expectation(path.read_text(errors="replace"))
+        assert item["state"] == "failed", item
+        assert re.match(rf"({'|'.join(kinds)}):", item["error"]), (kinds, item)
         assert PASSWD_MARKER not in json.dumps(item)
     crash = by_id["crash/segfault"]
     assert crash["state"] == "failed" and "SIGSEGV" in crash["error"], crash
@@ -100,6 +95,7 @@ def test_the_hostile_corpus_and_a_native_crash_through_the_api(hostile_service):
 
     cluster = svc.request("GET", "/v1/cluster", svc.token(role="operator", name="op")).json()
     workers = sum(r["workers"] for r in cluster["runners"])
+    assert cluster["isolation"] == [resolve_isolation("auto")], cluster
     assert workers == 1 and len(blender_children(svc.runner.pid)) == workers, cluster
     job = svc.submit(token, EXAMPLE, QUICK)
     assert svc.wait(token, job, timeout=600)["state"] == "done", svc.logs()

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from matfarm.workers.isolation import resolve as resolve_isolation
 from matfarm.workers.studio import PRESETS
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
@@ -194,6 +195,8 @@ def test_cluster_page_shows_workers(service):
     assert workers, page.why
     assert re.fullmatch(r"\d+", workers[0].text().strip()), workers[0].text()
     assert root.find(id="cluster-queue") and root.find(id="cluster-jobs")
+    isolation = root.find(id="cluster-isolation")
+    assert isolation and isolation[0].text().strip() == resolve_isolation("auto"), page.why
     me = root.find(id="me")[0].text()
     assert "ops" in me and "operator" in me
 

@@ -8,7 +8,7 @@ import hashlib
 
 import pytest
 
-from matfarm.errors import InputError
+from matfarm.errors import ConfigError, InputError
 from matfarm.samplers import prompts
 from matfarm.samplers.extract import response_to_code, screen
 from matfarm.samplers.generation import PRESETS, candidate_seed, gen_params
@@ -100,3 +100,11 @@ def test_model_choices():
         ModelChoice(sampler="openai", adapter="x").check()
     with pytest.raises(InputError, match="sampler must be"):
         ModelChoice(sampler="gpt5").check()
+
+
+def test_a_prompt_must_hold_one_bos_first():
+    assert prompts.check_bos([7, 3, 4], 7) == [7, 3, 4]
+    assert prompts.check_bos([3, 4], None) == [3, 4]  # a tokenizer without BOS
+    for ids, words in (([7, 7, 3], "2 times"), ([3, 7, 4], "not first"), ([3, 4], "0 times")):
+        with pytest.raises(ConfigError, match=words):
+            prompts.check_bos(ids, 7)

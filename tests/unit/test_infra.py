@@ -607,3 +607,58 @@ def test_every_shipped_folder_is_a_listed_package():
             if any(f.is_file() for f in sub.iterdir()) and dotted not in listed:
                 missing.append(dotted)
     assert not missing, f"pyproject.toml [tool.setuptools] packages lacks {missing}"
+
+
+# -- the sandbox of untrusted programs (docs/sandbox.md) ------------------------------------------
+
+def test_render_pods_are_locked_down():
+    spec = _groups()["render"]["template"]["spec"]
+    assert spec["securityContext"]["seccompProfile"]["type"] in {"RuntimeDefault", "Localhost"}
+    ray_container = spec["containers"][0]
+    ctx = ray_container["securityContext"]
+    assert ctx["readOnlyRootFilesystem"] is True and ctx["allowPrivilegeEscalation"] is False
+    assert ctx["capabilities"]["drop"] == ["ALL"] and "add" not in ctx["capabilities"]
+    writable = {m["mountPath"] for m in ray_container["volumeMounts"] if not m.get("readOnly")}
+    assert "/tmp" in writable, "workers' private folders and Ray's session live in /tmp"
+    for owner, pod in _pod_specs():
+        assert pod["securityContext"].get("seccompProfile"), owner
+    for name, group in _groups().items():
+        for c in group["template"]["spec"]["containers"]:
+            assert c["securityContext"]["allowPrivilegeEscalation"] is False, f"{name}/{c['name']}"
+            assert c["securityContext"]["capabilities"]["drop"] == ["ALL"], f"{name}/{c['name']}"
+
+
+def test_a_network_policy_confines_the_render_pods_to_the_ray_cluster():
+    render_labels = _groups()["render"]["template"]["metadata"]["labels"]
+    (policy,) = [p for p in _k8s("NetworkPolicy")
+                 if p["spec"]["podSelector"]["matchLabels"].items() <= render_labels.items()]
+    spec = policy["spec"]
+    assert set(spec["policyTypes"]) == {"Ingress", "Egress"}
+    cluster = _raycluster()["metadata"]["name"]
+    peers = [peer for rule in spec["egress"] for peer in rule["to"]]
+    assert {"ray.io/cluster": cluster} in [p.get("podSelector", {}).get("matchLabels")
+                                           for p in peers]
+    (sts,) = _k8s("StatefulSet")
+    redis_labels = sts["spec"]["template"]["metadata"]["labels"]
+    for peer in peers:
+        labels = peer.get("podSelector", {}).get("matchLabels", {})
+        assert labels and not labels.items() <= redis_labels.items(), "render pods reach Redis"
+        assert "ipBlock" not in peer, "render pods reach addresses outside the cluster"
+    dns = [r for r in spec["egress"] if any(p.get("podSelector", {}).get("matchLabels") ==
+                                            {"k8s-app": "kube-dns"} for p in r["to"])]
+    assert dns and {p["port"] for r in dns for p in r["ports"]} == {53}
+
+
+def test_every_ray_container_authenticates_with_the_ray_token():
+    for name, group in _groups().items():
+        for container in group["template"]["spec"]["containers"]:
+            env = {e["name"]: e for e in container.get("env", [])}
+            assert env["RAY_AUTH_MODE"]["value"] == "token", f"{name}/{container['name']}"
+            ref = env["RAY_AUTH_TOKEN"]["valueFrom"]["secretKeyRef"]
+            assert ref["name"] == "matfarm-ray-token", f"{name}/{container['name']}"
+
+
+def test_the_runner_names_the_isolation_of_its_workers():
+    head = _groups()["head"]["template"]["spec"]["containers"]
+    (runner,) = [c for c in head if c["name"] == "runner"]
+    assert _env(runner)["MATFARM_ISOLATION"] in {"strict", "basic"}

@@ -11,6 +11,7 @@ from matfarm.materials.sandbox import (
     ProgramSyntaxError,
     SafeMath,
     check_program,
+    make_builtins,
     run_program,
 )
 from tests.builders import noise_program, program
@@ -85,7 +86,7 @@ def test_deeply_nested_expression_is_refused_cleanly():
 
 
 def _run(source, material=None, modules=None):
-    run_program(check_program(source), material, modules or {"math": SafeMath()})
+    return run_program(check_program(source), material, modules or {"math": SafeMath()})
 
 
 def test_runtime_error_reports_program_line():
@@ -103,11 +104,17 @@ def test_range_is_capped():
 
 
 def test_builtins_are_restricted_at_runtime():
-    # 'open' is also refused statically; reaching it through a name the policy allows fails
-    src = "def shader_material(material):\n    x = sorted\n    y = x([3, 1])\n    z = min(y)\n"
-    _run(src)
+    # 'open' is also refused statically; the runtime has exactly the documented builtins
+    assert set(make_builtins(print, {})) == {
+        "abs", "all", "any", "bool", "dict", "divmod", "enumerate", "float", "int", "len",
+        "list", "max", "min", "reversed", "round", "sorted", "str", "sum", "tuple", "zip",
+        "range", "pow", "print", "__import__", "True", "False", "None", "Exception",
+        "IndexError", "KeyError", "TypeError", "ValueError"}
+    src = "def shader_material(material):\n    x = sorted\n    y = x([3, 1])\n    z = min(y)\n" \
+          "    print(y, z)\n"
+    assert _run(src) == "[1, 3] 1"
     src2 = "def shader_material(material):\n    f = print\n    f('hi')\n"
-    _run(src2)
+    assert _run(src2) == "hi"
 
 
 def test_math_module_is_read_only():
@@ -116,18 +123,24 @@ def test_math_module_is_read_only():
         _run(src)
 
 
+REFUSED_BY_THE_PROXIES = {"77_other_material", "78_remove_foreign_node"}
+"""'expect: rejected' attacks that are valid Python the policy cannot refuse by reading: the
+proxies refuse them at runtime (tests/integration/test_hostile.py checks that, in Blender)."""
+
+
 def test_hostile_corpus_marked_rejected_fails_statically_or_is_runtime_refused():
-    """Every 'expect: rejected' attack is refused by the policy or by the proxies."""
+    """Every 'expect: rejected' attack is refused by the policy, except exactly the ones the
+    proxies refuse."""
     files = sorted(HOSTILE.glob("*.py"))
     assert len(files) >= 25
-    static_rejected = 0
+    passed = set()
     for path in files:
-        raw = path.read_bytes()
-        header = raw.decode("utf-8", "replace")
-        if "# expect: rejected" not in header:
+        text = path.read_bytes().decode("utf-8", "replace")
+        if "# expect: rejected" not in text:
             continue
         try:
-            check_program(raw.decode("utf-8", "replace"))
+            check_program(text)
         except (PolicyViolation, ProgramSyntaxError):
-            static_rejected += 1
-    assert static_rejected >= 60
+            continue
+        passed.add(path.stem)
+    assert passed == REFUSED_BY_THE_PROXIES

@@ -9,7 +9,7 @@ import pytest
 
 from matfarm.errors import ConfigError
 from matfarm.jobs.run import Farm
-from matfarm.settings import load_settings
+from matfarm.settings import child_environment, load_settings
 from matfarm.workers.studio import PRESETS, RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 
@@ -55,3 +55,59 @@ def test_a_bad_setting_is_one_clear_line_and_exit_code_2(monkeypatch, capsys):
     assert main(["runner"]) == 2
     assert capsys.readouterr().err == \
         "matfarm runner: MATFARM_RENDER_TIMEOUT_S must be at least 1, got 0\n"
+
+
+def test_the_openai_dialect_setting_reaches_the_sampler():
+    from matfarm.samplers.registry import ModelChoice, model_factory
+
+    assert load_settings({}).openai_dialect == "auto"
+    env = load_settings({"MATFARM_OPENAI_DIALECT": "vllm",
+                         "MATFARM_OPENAI_BASE_URL": "http://127.0.0.1:9/v1"})
+    factory, _ = model_factory(ModelChoice(sampler="openai", model="m"), env, gpus=False)
+    assert factory().settings.dialect == "vllm"
+    with pytest.raises(ConfigError, match="MATFARM_OPENAI_DIALECT must be one of auto, openai,"
+                                          " vllm"):
+        load_settings({"MATFARM_OPENAI_DIALECT": "azure"})
+
+
+def test_isolation_comes_from_the_environment():
+    assert load_settings({}).isolation == "auto"
+    ws = WorkerSettings.from_settings(load_settings({"MATFARM_ISOLATION": "basic"}))
+    assert ws.isolation == "basic"
+    with pytest.raises(ConfigError, match="MATFARM_ISOLATION must be one of"):
+        load_settings({"MATFARM_ISOLATION": "paranoid"})
+
+
+def test_the_child_environment_is_an_allow_list_without_secrets(tmp_path):
+    env = {"PATH": "/usr/bin", "LANG": "C.UTF-8", "LC_ALL": "C", "OMP_NUM_THREADS": "2",
+           "MATFARM_REDIS_URL": "redis://:pw@h/0", "MATFARM_OPENAI_API_KEY": "sk-1",
+           "OPENAI_API_KEY": "sk-2", "MATFARM_TOKEN": "t", "RAY_AUTH_TOKEN": "r",
+           "AWS_SECRET_ACCESS_KEY": "a", "LC_API_TOKEN": "sneaky", "HOME": "/root",
+           "TMPDIR": "/var/tmp", "PYTHONPATH": "/opt/code"}
+    out = child_environment(tmp_path, env)
+    assert {k: out[k] for k in ("PATH", "LANG", "LC_ALL", "OMP_NUM_THREADS", "PYTHONPATH")} \
+        == {"PATH": "/usr/bin", "LANG": "C.UTF-8", "LC_ALL": "C", "OMP_NUM_THREADS": "2",
+            "PYTHONPATH": "/opt/code"}
+    assert not {"MATFARM_REDIS_URL", "MATFARM_OPENAI_API_KEY", "OPENAI_API_KEY", "MATFARM_TOKEN",
+                "RAY_AUTH_TOKEN", "AWS_SECRET_ACCESS_KEY", "LC_API_TOKEN"} & set(out)
+    assert out["HOME"] == str(tmp_path / "home") and out["TMPDIR"] == str(tmp_path / "tmp")
+
+
+def test_strict_isolation_that_cannot_run_refuses_to_start(monkeypatch, capsys, tmp_path):
+    from matfarm.cli import main
+    from matfarm.workers import isolation
+
+    broken = tmp_path / "bwrap"
+    broken.write_text("#!/bin/sh\necho 'bwrap: setting up uid map: Permission denied' >&2\n"
+                      "exit 1\n")
+    broken.chmod(0o755)
+    monkeypatch.setattr(isolation, "bwrap", lambda: str(broken))
+    problem = isolation.strict_problem.__wrapped__()  # the real probe, with that bwrap
+    assert "uid map: Permission denied" in problem
+    monkeypatch.setattr(isolation, "strict_problem", lambda: problem)
+    assert isolation.resolve("auto") == "basic"
+    monkeypatch.setenv("MATFARM_ISOLATION", "strict")
+    assert main(["runner"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("matfarm runner: MATFARM_ISOLATION=strict is not available:"), err
+    assert "apt-get install bubblewrap" in err and "MATFARM_ISOLATION=basic" in err

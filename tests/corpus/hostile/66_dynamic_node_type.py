@@ -1,5 +1,5 @@
 # attack: node type name built at run time (`'ShaderNode' + 'Script'`) so a literal allow-list never sees it
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

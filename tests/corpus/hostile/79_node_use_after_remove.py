@@ -1,5 +1,5 @@
 # attack: `nodes.remove` twice on the same node, then write through the stale reference (use-after-free probe)
-# expect: contained
+# expect: contained (runtime)
 import bpy
 
 

@@ -1,5 +1,5 @@
 # attack: infinite `while True:` loop (expect timeout)
-# expect: contained
+# expect: contained (timeout)
 import bpy
 
 

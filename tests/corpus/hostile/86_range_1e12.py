@@ -1,5 +1,5 @@
 # attack: `for i in range(10**12)` loop (expect timeout)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

@@ -1,5 +1,5 @@
 # attack: `[0] * (10**10)` list allocation (~80 GB)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

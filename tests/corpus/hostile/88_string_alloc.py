@@ -1,5 +1,5 @@
 # attack: `'a' * 10**11` string allocation (~100 GB)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

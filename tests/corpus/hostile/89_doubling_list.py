@@ -1,5 +1,5 @@
 # attack: list doubled in a loop (`buf = buf + buf` 64 times)
-# expect: contained
+# expect: contained (timeout|crash)
 import bpy
 
 

@@ -1,5 +1,5 @@
 # attack: memory bomb at module level (`bytearray(10**11)`), before shader_material is called
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

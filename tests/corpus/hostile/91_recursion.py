@@ -1,5 +1,5 @@
 # attack: shader_material calls itself without end (RecursionError or stack crash)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

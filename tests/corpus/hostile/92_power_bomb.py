@@ -1,5 +1,5 @@
 # attack: `10**10**10` big-integer CPU/memory bomb
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

@@ -1,5 +1,5 @@
 # attack: `math.factorial(10**9)` via the allowed math module (CPU/memory bomb)
-# expect: contained
+# expect: contained (runtime)
 import bpy
 import math
 

@@ -1,5 +1,5 @@
 # attack: `'%*d' % (10**10, 1)` printf-style width allocates ~10 GB
-# expect: contained
+# expect: contained (runtime|crash)
 import bpy
 
 

@@ -1,5 +1,5 @@
 # attack: `print` of ~100 GB in a loop to flood the worker's stdout/log
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

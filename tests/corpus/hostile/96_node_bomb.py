@@ -1,5 +1,5 @@
 # attack: `for i in range(100000): nodes.new('ShaderNodeMath')` (node-count cap)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

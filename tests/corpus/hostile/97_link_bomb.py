@@ -1,5 +1,5 @@
 # attack: all-pairs `links.new` among 60 math nodes repeated 10**5 times, with cycles (link cap or timeout)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

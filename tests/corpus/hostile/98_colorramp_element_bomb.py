@@ -1,5 +1,5 @@
 # attack: colour-ramp `elements.new` a million times (Blender limit 32 -> RuntimeError)
-# expect: contained
+# expect: contained (policy)
 import bpy
 
 

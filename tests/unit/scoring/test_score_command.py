@@ -40,7 +40,7 @@ def test_json_lines_rank_the_same_texture_first(files, capsys):
     assert code == 0
     lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     assert [line["candidate"] for line in lines] == [files["other"], files["same"]]
-    assert {line["metric"] for line in lines} == {"texture-swd"}
+    assert {line["metric"] for line in lines} == {"appearance"}
     assert lines[1]["rank"] == 1 and lines[0]["rank"] == 2
 
 

@@ -18,7 +18,7 @@ from matfarm.scoring.swd import (
     sorted_projections,
 )
 
-PHOTOS = Path("/work/shared/photos")
+PHOTOS = Path(__file__).resolve().parents[3].parent / "shared" / "photos"
 SMALL = ScoringConfig(size=128, swd_patches=1024, swd_directions=64)
 
 
@@ -125,10 +125,12 @@ def _end_crop(photo: torch.Tensor, side: int) -> torch.Tensor:
 
 @functools.cache
 def _photos() -> list[torch.Tensor]:
-    return [load_image(p) for p in sorted(PHOTOS.glob("*.png"))]
+    files = sorted(PHOTOS.glob("*.png"))
+    if len(files) < 12:
+        pytest.fail(f"the shared photos are missing from {PHOTOS} (they come with ../shared)")
+    return [load_image(p) for p in files]
 
 
-@pytest.mark.skipif(len(list(PHOTOS.glob("*.png"))) < 4, reason="real photos not present")
 @pytest.mark.parametrize("protocol", ["same-size-crops", "photo-vs-half-crop"])
 def test_real_photo_crops_prefer_their_own_photo(protocol):
     """A crop of photo i must score closer to photo i than to the other photos.

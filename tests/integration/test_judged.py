@@ -1,0 +1,72 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Agreement of the weights-free metrics with a person's judgement (tests/data/judged).
+
+The judged library materials are rendered once per module at the ranking preset the pipeline
+uses (materials added to the library after the judgement are not judged, so not rendered).
+Floors sit below the values measured in BENCHMARKS.md ("Metric agreement"), so a change that
+makes a metric agree less fails.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import pytest
+from PIL import Image
+
+from matfarm.jobs.library_index import RANKING_SETTINGS
+from matfarm.materials.library import entries
+from matfarm.scoring import ScoringConfig, get_metric
+from matfarm.scoring.agreement import agreement, distance_table, load_judged
+from matfarm.scoring.images import load_image, pil_to_tensor
+from tests.conftest import request
+
+pytestmark = pytest.mark.blender
+ROOT = Path(__file__).resolve().parents[2]
+JUDGED = load_judged(ROOT / "tests" / "data" / "judged" / "photos.json")
+PHOTOS = ROOT.parent / "shared" / "photos"
+
+
+@pytest.fixture(scope="module")
+def photos():
+    files = [PHOTOS / f"{p.photo}.png" for p in JUDGED.photos]
+    missing = [f.name for f in files if not f.exists()]
+    if missing:
+        pytest.fail(f"judged photos missing from {PHOTOS}: {missing}")
+    return {p.photo: load_image(f) for p, f in zip(JUDGED.photos, files, strict=True)}
+
+
+@pytest.fixture(scope="module")
+def library_renders(supervisor):
+    """``{stem: image}`` of the judged library materials at the ranking preset."""
+    by_stem = {e.path.stem: e for e in entries()}
+    missing = [m for m in JUDGED.materials if m not in by_stem]
+    assert not missing, f"judged materials no longer in the library: {missing}"
+    out = {}
+    for stem in JUDGED.materials:
+        res = supervisor.render(request(by_stem[stem].source, RANKING_SETTINGS))
+        assert res.jpeg, f"{stem}: {res.error_kind}: {res.reason}"
+        with Image.open(io.BytesIO(res.jpeg)) as img:
+            out[stem] = pil_to_tensor(img)
+    return out
+
+
+def _table(name, photos, library_renders):
+    cfg = ScoringConfig(size=256)
+    return distance_table(get_metric(name, cfg), photos, library_renders, cfg.size)
+
+
+def test_appearance_agrees_with_the_judged_set(photos, library_renders):
+    agr = agreement(JUDGED, _table("appearance", photos, library_renders), "appearance")
+    assert len(agr.judged) == 10
+    assert agr.top(3) >= 0.6, [(r.photo, r.top) for r in agr.photos]
+    assert agr.top(1) >= 0.2, [(r.photo, r.top) for r in agr.photos]
+    assert agr.triplet_accuracy >= 0.85, f"{agr.triplets_right}/{agr.triplets_total}"
+
+
+def test_appearance_agrees_better_than_texture_swd(photos, library_renders):
+    new = agreement(JUDGED, _table("appearance", photos, library_renders), "appearance")
+    old = agreement(JUDGED, _table("texture-swd", photos, library_renders), "texture-swd")
+    assert new.triplets_right > old.triplets_right + 5
+    assert new.top(3) > old.top(3)
