@@ -1,49 +1,41 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scorers: one metric and one target image, in this process or as a Ray actor.
 
-Both give ``await losses(jpegs)`` (lower is closer for every selection metric) and ``name``
-(the metric that really ran, e.g. ``texture-swd``).
+Both give ``await losses(jpegs, store=None)`` (lower is closer for every selection metric)
+and ``name`` (the metric that really ran, e.g. ``appearance``). ``store`` names a folder of
+the scorer's machine where the images' descriptors are kept (``scoring.descriptors``): for
+images scored again and again, such as the library's renders.
 """
 
 from __future__ import annotations
 
 import asyncio
-import io
-from typing import Any
 
 import ray
 
 from matfarm.scoring import Scorer, ScoringConfig
-
-
-def _images(jpegs: list[bytes]) -> list[Any]:
-    from PIL import Image
-
-    out = []
-    for data in jpegs:
-        with Image.open(io.BytesIO(data)) as img:
-            out.append(img.convert("RGB"))
-    return out
+from matfarm.scoring.images import decode_image
 
 
 class LocalScorer:
     """A :class:`~matfarm.scoring.Scorer` run in a thread of this process."""
 
     def __init__(self, metric: str, target_jpeg: bytes, cfg: ScoringConfig | None = None) -> None:
-        self.scorer = Scorer(metric, _images([target_jpeg])[0], cfg)
+        self.scorer = Scorer(metric, decode_image(target_jpeg), cfg)
         self.name = self.scorer.name
         if self.scorer.metric.higher_is_better:
             raise ValueError(f"{self.name} is a similarity, not a loss: it cannot select")
 
-    def losses_now(self, jpegs: list[bytes]) -> list[float]:
-        """Losses, computed in the caller's thread."""
+    def losses_now(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
+        """Losses, computed in the caller's thread (descriptors kept under ``store``)."""
         if not jpegs:
             return []
-        return list(self.scorer.score(_images(jpegs)).values)
+        kept = self.scorer.store(store) if store else None
+        return list(self.scorer.score_encoded(jpegs, kept).values)
 
-    async def losses(self, jpegs: list[bytes]) -> list[float]:
+    async def losses(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
         """Losses of the candidates against the target."""
-        return await asyncio.to_thread(self.losses_now, jpegs)
+        return await asyncio.to_thread(self.losses_now, jpegs, store)
 
 
 @ray.remote(max_restarts=0)
@@ -65,9 +57,9 @@ class ScorerActor:
         """Always True while the process lives."""
         return True
 
-    def losses(self, jpegs: list[bytes]) -> list[float]:
+    def losses(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
         """See :meth:`LocalScorer.losses_now`."""
-        return self.local.losses_now(jpegs)
+        return self.local.losses_now(jpegs, store)
 
     def shutdown(self) -> None:
         """Nothing to release beyond the process."""
@@ -84,11 +76,11 @@ class RayScorer:
             metric, target_jpeg, cfg)
         self.name = ray.get(self.actor.ready.remote())
 
-    async def losses(self, jpegs: list[bytes]) -> list[float]:
+    async def losses(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
         """Losses of the candidates against the target."""
         if not jpegs:
             return []
-        return await self.actor.losses.remote(jpegs)
+        return await self.actor.losses.remote(jpegs, store)
 
     def close(self) -> None:
         """Stop the actor."""

@@ -296,12 +296,12 @@ class Evaluation:
         return await asyncio.to_thread(self._score_now, target, jpegs)
 
     def _score_now(self, target: bytes, jpegs: list[bytes]) -> dict[str, list[float]]:
-        from matfarm.actors.scorer import _images
         from matfarm.scoring import MetricUnavailableError, Scorer, ScoringConfig
+        from matfarm.scoring.images import decode_image
         from matfarm.settings import load_settings
 
         cfg = ScoringConfig.from_settings(load_settings())
-        images = _images([target, *jpegs])
+        images = [decode_image(data) for data in (target, *jpegs)]
         out: dict[str, list[float]] = {}
         for metric in self.spec.metrics:
             if metric in self.unavailable:

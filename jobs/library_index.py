@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import os
 import uuid
 from pathlib import Path
 
@@ -35,6 +36,12 @@ def _key(source: str, settings: RenderSettings) -> str:
                        TRANSPILER_VERSION],
                       sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:32]
+
+
+def _write_whole(path: Path, data: bytes) -> None:
+    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex}.tmp")
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
 
 
 async def library_renders(pool: RenderPool, cache_dir: Path, threads: int = 0,
@@ -65,8 +72,10 @@ async def library_renders(pool: RenderPool, cache_dir: Path, threads: int = 0,
         if res.graph is None or not res.jpeg:
             raise WorkerError(f"library material {key} failed to render: {res.error_kind}:"
                               f" {res.reason}")
-        (cache / f"{h}.jpg").write_bytes(res.jpeg)
-        (cache / f"{h}.graph.json").write_bytes(msgspec.json.encode(res.graph))
+        # graph first, each file whole (written aside, then renamed): jobs that run at once
+        # share the cache, and a reader takes an entry once both files exist
+        _write_whole(cache / f"{h}.graph.json", msgspec.json.encode(res.graph))
+        _write_whole(cache / f"{h}.jpg", res.jpeg)
         out[key] = (key, source, res.graph, res.jpeg)
     if todo:
         log.info("rendered %d library materials into %s", len(todo), cache)
@@ -77,7 +86,9 @@ async def build_index(pool: RenderPool, scorer: object, cache_dir: Path,
                       threads: int = 0) -> LibraryIndex:
     """Rank the library against the scorer's target (ties broken by library order)."""
     items = await library_renders(pool, cache_dir, threads)
-    losses = await scorer.losses([jpeg for _, _, _, jpeg in items])
+    # the renders' descriptors are kept beside them: each is described once per machine
+    losses = await scorer.losses([jpeg for _, _, _, jpeg in items],
+                                 store=str(cache_dir / "descriptors"))
     ranked = sorted(zip(items, losses, strict=True), key=lambda x: x[1])
     return LibraryIndex(metric=scorer.name, entries=tuple(
         IndexEntry(key=key, source=source, graph=graph, loss=float(loss))

@@ -25,9 +25,10 @@ a photo of the same material at twice the scale still matches.
 Flash highlight: the photos this is for (phone flash) and the studio renders (a point light
 at the camera) both have a bright spot near the centre. Samples are drawn only outside a
 centred disk of radius ``appearance_highlight_radius`` x side, and each sorted projection
-is compared on its quantiles in ``[trim, 1 - trim]`` (``appearance_trim``), so a few
-specular pixels cannot dominate. Positions and directions come from ``ScoringConfig.seed``:
-an image compared with itself scores exactly 0.
+is kept as ``appearance_quantiles`` quantiles evenly spaced in ``[trim, 1 - trim]``
+(``appearance_trim``), so a few specular pixels cannot dominate (and a descriptor is small
+enough to cache: ``scoring.descriptors``). Positions and directions come from
+``ScoringConfig.seed``: an image compared with itself scores exactly 0.
 """
 
 from __future__ import annotations
@@ -43,7 +44,6 @@ from matfarm.scoring.swd import (
     blur_down,
     blur_up,
     random_directions,
-    resample_sorted,
     sorted_projections,
 )
 
@@ -113,25 +113,39 @@ def _patches(level: torch.Tensor, corners: torch.Tensor, side: int) -> torch.Ten
     return level[:, :, ys, xs].permute(0, 2, 1, 3, 4).reshape(b, corners.shape[0], -1)
 
 
-def trimmed_sw1(target: torch.Tensor, candidates: torch.Tensor, trim: float) -> torch.Tensor:
-    """Sliced Wasserstein-1 on the central quantiles of sorted projections.
+def trimmed_quantiles(values: torch.Tensor, count: int, trim: float) -> torch.Tensor:
+    """``count`` quantiles of sorted ``[..., M]``, at levels evenly spaced over the central
+    ``[trim, 1 - trim]`` (linear interpolation, the convention of ``resample_sorted``).
+
+    Every projection of every level is kept this way: sets of different sizes (levels
+    paired an octave apart) compare directly, a few extreme values (specular pixels) are
+    left out, and a descriptor has a fixed, small size (it is cached on disk).
+    """
+    m = values.shape[-1]
+    levels = trim + (1.0 - 2.0 * trim) * (
+        torch.arange(count, dtype=torch.float64) + 0.5) / count
+    pos = (levels * m - 0.5).clamp(0, m - 1)
+    lo = pos.floor().long()
+    hi = (lo + 1).clamp(max=m - 1)
+    frac = (pos - lo.to(torch.float64)).to(device=values.device, dtype=values.dtype)
+    lo, hi = lo.to(values.device), hi.to(values.device)
+    return values[..., lo] * (1 - frac) + values[..., hi] * frac
+
+
+def quantile_sw1(target: torch.Tensor, candidates: torch.Tensor) -> torch.Tensor:
+    """Sliced Wasserstein-1 between trimmed quantile functions.
 
     Args:
-        target: ``[1, K, N]`` sorted projections.
-        candidates: ``[B, K, M]`` sorted projections; unequal counts (levels paired an
-            octave apart) are compared through their quantiles at the smaller count.
-        trim: Fraction of quantiles left out at each end.
+        target: ``[1, K, Q]`` quantiles (:func:`trimmed_quantiles`) of the target's
+            projections.
+        candidates: ``[B, K, Q]`` the same for each candidate.
 
     Returns:
-        ``[B]``: mean absolute difference over directions and the kept quantiles.
+        ``[B]``: mean absolute difference over directions and quantiles.
     """
-    n = min(target.shape[-1], candidates.shape[-1])
-    target, candidates = resample_sorted(target, n), resample_sorted(candidates, n)
-    lo = min(int(n * trim), (n - 1) // 2)
-    hi = max(n - lo, lo + 1)
     # inner mean first: one sequential sum per direction, so the value does not depend on
     # how many threads share the reduction (a scorer in a Ray actor has fewer)
-    return (candidates[..., lo:hi] - target[..., lo:hi]).abs().mean(dim=2).mean(dim=1)
+    return (candidates - target).abs().mean(dim=2).mean(dim=1)
 
 
 @dataclass(frozen=True)
@@ -139,9 +153,10 @@ class AppearanceDescriptor:
     """Sorted projections of every level, finest first."""
 
     colour: list[torch.Tensor]
-    """``[B, K_colour, N_l]`` per Gaussian level: Lab pixels."""
+    """``[B, K_colour, Q]`` per Gaussian level: trimmed quantiles of the projected Lab
+    pixels."""
     texture: list[torch.Tensor]
-    """``[B, K, N_l]`` per Laplacian band: raw 5x5 Lab patches."""
+    """``[B, K, Q]`` per Laplacian band: the same of the raw 5x5 Lab patches."""
     lightness: torch.Tensor
     """``[B]`` median L* outside the highlight disk (taken out of the colour samples)."""
 
@@ -151,6 +166,8 @@ class Appearance:
 
     name = "appearance"
     higher_is_better = False
+    descriptor_type = AppearanceDescriptor
+    """What :meth:`describe` returns (``scoring.descriptors`` stores them)."""
 
     def __init__(self, cfg: ScoringConfig) -> None:
         """Configure from ``cfg`` (seed, directions, sample counts, sizes, weights)."""
@@ -206,23 +223,25 @@ class Appearance:
         cdirs = random_directions(3, cfg.appearance_colour_dirs, cfg.seed + 7, lab)
         tdirs = random_directions(3 * TEXTURE_PATCH ** 2, cfg.swd_directions, cfg.seed + 8,
                                   lab)
+        q, trim = cfg.appearance_quantiles, cfg.appearance_trim
         colour, texture = [], []
         for i, (g, band) in enumerate(zip(gauss, bands, strict=True)):
             pix = _positions(*g.shape[-2:], 1, cfg.swd_patches, cfg, cfg.seed + 31 + i)
-            colour.append(sorted_projections(_patches(g, pix, 1), cdirs).contiguous())
+            colour.append(trimmed_quantiles(sorted_projections(_patches(g, pix, 1), cdirs),
+                                            q, trim).contiguous())
             pat = _positions(*band.shape[-2:], TEXTURE_PATCH, cfg.swd_patches, cfg,
                              cfg.seed + 61 + i)
-            texture.append(sorted_projections(_patches(band, pat, TEXTURE_PATCH), tdirs)
-                           .contiguous())
+            texture.append(trimmed_quantiles(
+                sorted_projections(_patches(band, pat, TEXTURE_PATCH), tdirs), q, trim)
+                .contiguous())
         return AppearanceDescriptor(colour, texture, median)
 
     def level_distances(self, target: AppearanceDescriptor,
                         candidates: AppearanceDescriptor) -> tuple[torch.Tensor, torch.Tensor]:
         """``([L, B] colour, [L, B] texture)`` distances, level by level (no pairing)."""
-        trim = self.cfg.appearance_trim
-        colour = torch.stack([trimmed_sw1(t, c, trim)
+        colour = torch.stack([quantile_sw1(t, c)
                               for t, c in zip(target.colour, candidates.colour, strict=True)])
-        texture = torch.stack([trimmed_sw1(t, c, trim) for t, c in
+        texture = torch.stack([quantile_sw1(t, c) for t, c in
                                zip(target.texture, candidates.texture, strict=True)])
         return colour, texture
 
@@ -241,12 +260,12 @@ class Appearance:
 
     def _distance_one(self, target: AppearanceDescriptor, candidates: AppearanceDescriptor
                       ) -> torch.Tensor:
-        trim, w = self.cfg.appearance_trim, self.cfg.appearance_texture_weight
+        w = self.cfg.appearance_texture_weight
         n = min(len(target.colour), len(candidates.colour))
 
         def level(i: int, j: int) -> torch.Tensor:
-            return (trimmed_sw1(target.colour[i], candidates.colour[j], trim)
-                    + w * trimmed_sw1(target.texture[i], candidates.texture[j], trim))
+            return (quantile_sw1(target.colour[i], candidates.colour[j])
+                    + w * quantile_sw1(target.texture[i], candidates.texture[j]))
 
         best = torch.stack([level(i, i) for i in range(n)]).mean(dim=0)
         for k in range(1, self.cfg.swd_octave_shift + 1):

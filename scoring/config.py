@@ -74,6 +74,9 @@ class ScoringConfig:
     the image side), where the flash highlight of photos and studio renders sits."""
     appearance_trim: float = 0.02
     """``appearance``: fraction of quantiles left out at each end of every projection."""
+    appearance_quantiles: int = 128
+    """``appearance``: quantiles kept of every sorted projection (evenly spaced between the
+    trimmed ends); the distance between two images is that of these quantile functions."""
     swd_vgg_points: int = 16384
     """VGG-feature SWD: feature vectors sampled per layer (all when the layer has fewer)."""
 

@@ -8,6 +8,7 @@ interpolation, then clamped to [0, 1]. Greyscale is repeated to RGB; alpha is dr
 
 from __future__ import annotations
 
+import io
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -93,6 +94,20 @@ def load_image(path: str | Path) -> torch.Tensor:
         raise InputError(f"{path}: no such file") from err
     except (UnidentifiedImageError, OSError) as err:
         raise InputError(f"{path}: not a readable image ({err})") from err
+
+
+def decode_image(data: bytes) -> torch.Tensor:
+    """Encoded image bytes (a render's JPEG, an upload) as ``[3, H, W]`` float32 in [0, 1].
+
+    Raises:
+        InputError: The bytes are not an image PIL reads.
+    """
+    try:
+        with Image.open(io.BytesIO(data)) as img:
+            img.load()
+            return pil_to_tensor(img)
+    except (UnidentifiedImageError, OSError) as err:
+        raise InputError(f"not a readable image ({err})") from err
 
 
 def _one(image: ImageLike) -> torch.Tensor:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import torch
@@ -27,8 +28,9 @@ import torch
 from matfarm.scoring.appearance import Appearance
 from matfarm.scoring.clip import ClipSimilarity
 from matfarm.scoring.config import ScoringConfig
+from matfarm.scoring.descriptors import DescriptorStore, image_key, storable
 from matfarm.scoring.errors import MetricUnavailableError, UnknownMetricError
-from matfarm.scoring.images import ImageLike, check_batch, to_batch
+from matfarm.scoring.images import ImageLike, check_batch, decode_image, to_batch
 from matfarm.scoring.style import StyleLoss
 from matfarm.scoring.swd import VGGSWD, PyramidSWD
 from matfarm.scoring.vgg import find_weights
@@ -172,6 +174,29 @@ class Scorer:
         batch = to_batch(candidates, self.cfg.size, self.device)
         values = self.score_tensor(batch).double().cpu().tolist()
         return MetricResult(self.metric.name, tuple(values), self.metric.higher_is_better)
+
+    def score_encoded(self, images: Sequence[bytes],
+                      store: DescriptorStore | None = None) -> MetricResult:
+        """Score encoded images (JPEG/PNG bytes). With a ``store`` (and a metric that can be
+        stored), each image's descriptor is read from it or computed and put there; the
+        values are the same, bit for bit, as without."""
+        if store is None or not storable(self.metric):
+            return self.score([decode_image(data) for data in images])
+        values = []
+        with torch.inference_mode():
+            for data in images:
+                key = image_key(data)
+                desc = store.load(key, self.device)
+                if desc is None:
+                    desc = self.metric.describe(
+                        to_batch(decode_image(data), self.cfg.size, self.device))
+                    store.save(key, desc)
+                values.append(self.metric.distance(self._descriptor, desc).double().item())
+        return MetricResult(self.metric.name, tuple(values), self.metric.higher_is_better)
+
+    def store(self, root: str | Path) -> DescriptorStore:
+        """A descriptor store for this scorer's metric and configuration under ``root``."""
+        return DescriptorStore(root, self.metric, self.cfg)
 
 
 def score(metric: str, target: ImageLike, candidates: ImageLike | Sequence[ImageLike],

@@ -142,11 +142,13 @@ class Service:
 
 
 @pytest.fixture(scope="session")
-def service(tmp_path_factory):
+def service(tmp_path_factory, library_cache):
     import shutil
 
     if shutil.which("redis-server") is None:
         pytest.skip("redis-server is not installed (scripts/setup.sh --test installs it)")
-    svc = Service(tmp_path_factory.mktemp("service"))
+    # the session's library cache: the service renders and describes the library once
+    svc = Service(tmp_path_factory.mktemp("service"),
+                  env={"MATFARM_CACHE_DIR": str(library_cache)})
     yield svc
     svc.close()

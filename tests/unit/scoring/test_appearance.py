@@ -49,11 +49,15 @@ def _allowed(side: int, margin: int, radius: float) -> list[tuple[int, int]]:
             if np.hypot(y + half - c, x + half - c) >= radius * side]
 
 
-def _sw1(a: np.ndarray, b: np.ndarray, dirs: np.ndarray, trim: float) -> float:
-    pa, pb = np.sort(a @ dirs, axis=0), np.sort(b @ dirs, axis=0)
-    n = pa.shape[0]
-    lo = min(int(n * trim), (n - 1) // 2)
-    return float(np.abs(pa[lo:n - lo] - pb[lo:n - lo]).mean())
+def _sw1(a: np.ndarray, b: np.ndarray, dirs: np.ndarray, trim: float, count: int) -> float:
+    """SW1 between the trimmed quantile functions (``count`` levels in [trim, 1 - trim])."""
+    def quantiles(points: np.ndarray) -> np.ndarray:
+        proj = np.sort(points @ dirs, axis=0)
+        n = proj.shape[0]
+        at = (trim + (1 - 2 * trim) * (np.arange(count) + 0.5) / count) * n - 0.5
+        return np.stack([np.interp(at, np.arange(n), proj[:, k])
+                         for k in range(proj.shape[1])], axis=1)
+    return float(np.abs(quantiles(a) - quantiles(b)).mean())
 
 
 def _reference(t: np.ndarray, c: np.ndarray, cfg: ScoringConfig) -> float:
@@ -76,8 +80,9 @@ def _reference(t: np.ndarray, c: np.ndarray, cfg: ScoringConfig) -> float:
     cdirs = random_directions(3, cfg.appearance_colour_dirs, cfg.seed + 7, like).numpy()
     tdirs = random_directions(75, cfg.swd_directions, cfg.seed + 8, like).numpy()
     (mt, pt, qt), (mc, pc, qc) = out
-    level = (_sw1(pt, pc, cdirs, cfg.appearance_trim)
-             + cfg.appearance_texture_weight * _sw1(qt, qc, tdirs, cfg.appearance_trim))
+    q = cfg.appearance_quantiles
+    level = (_sw1(pt, pc, cdirs, cfg.appearance_trim, q)
+             + cfg.appearance_texture_weight * _sw1(qt, qc, tdirs, cfg.appearance_trim, q))
     excess = max(0.0, abs(mt - mc) - cfg.appearance_lightness_tolerance)
     return level + cfg.appearance_lightness_weight * excess
 
