@@ -43,4 +43,25 @@ if [ $want_test = 1 ]; then
 else
   .venv/bin/python -m pip install -q -e .
 fi
+if [ $want_test = 1 ]; then
+  # the tests run under CI=true refuse to skip: say here, once, what did not install
+  problems=()
+  for cmd in redis-server blender chromium bwrap; do
+    command -v "$cmd" >/dev/null || problems+=("$cmd (apt package: ${cmd/bwrap/bubblewrap})")
+  done
+  if command -v blender >/dev/null; then
+    version=$(blender --version 2>/dev/null | head -n 1 || true)
+    case "$version" in
+      "Blender 3.4."*) ;;
+      *) problems+=("Debian's Blender 3.4.x as the 3.x oracle (found: ${version:-nothing})") ;;
+    esac
+  fi
+  .venv/bin/python -c "import bpy, ray, redis, peft, schemathesis, transformers" 2>/dev/null \
+    || problems+=("the Python test packages (pip install -e '.[test]' failed)")
+  if [ ${#problems[@]} -gt 0 ]; then
+    echo "setup: the tests need what did not install:" >&2
+    printf '  - %s\n' "${problems[@]}" >&2
+    exit 1
+  fi
+fi
 echo "setup: done (.venv/bin/matfarm)"

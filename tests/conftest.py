@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 import uuid
 from pathlib import Path
@@ -15,6 +16,9 @@ from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.service import service  # noqa: F401 - the job-service fixture
 
 TESTS = Path(__file__).parent
+CI = os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
+"""``CI=true``: a test that would skip fails instead, naming what is missing (``gpu`` tests
+excepted: no CI machine here has a GPU)."""
 CORPUS_33 = TESTS / "corpus" / "compat33"
 HOSTILE = TESTS / "corpus" / "hostile"
 
@@ -55,3 +59,35 @@ def library_cache(tmp_path_factory):
     """One library-render cache for the session: the library (179 materials) is rendered at
     the ranking preset once, not once per module (entries are keyed by content hash)."""
     return tmp_path_factory.mktemp("library-cache")
+
+
+def _skip_reason(report: pytest.TestReport | pytest.CollectReport) -> str:
+    longrepr = report.longrepr
+    if isinstance(longrepr, tuple) and len(longrepr) == 3:
+        return str(longrepr[2])
+    return str(longrepr)
+
+
+def _refuse_skip(report, where: str) -> None:
+    report.outcome = "failed"
+    report.longrepr = (f"CI=true: {where} would be skipped ({_skip_reason(report)}); in CI only "
+                       "gpu tests may skip: install what it names (scripts/setup.sh --test)")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """Under ``CI=true`` a skipped test (not marked ``gpu``) is a failure."""
+    outcome = yield
+    report = outcome.get_result()
+    if CI and report.skipped and not hasattr(report, "wasxfail") \
+            and item.get_closest_marker("gpu") is None:
+        _refuse_skip(report, "this test")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_make_collect_report(collector):
+    """Under ``CI=true`` a module skipped at import (``importorskip``) is a failure."""
+    outcome = yield
+    report = outcome.get_result()
+    if CI and report.skipped:
+        _refuse_skip(report, f"{collector.nodeid} (the whole module)")

@@ -152,7 +152,17 @@ def _outputs(out):
     return files, summary, jsonl
 
 
-_RUNS = {}
+@pytest.fixture(scope="module")
+def ray_run(ray_cluster, programs, tmp_path_factory):
+    """The augmentation on Ray with two render actors, uninterrupted: (summary, out folder).
+    The other runs below are compared to it (each test also passes run alone)."""
+    out = tmp_path_factory.mktemp("ray")
+    pool = RayRenderPool(2, WorkerSettings(render=FAST), render_threads=1)
+    try:
+        summary = _augment(pool, programs, out)
+    finally:
+        pool.close()
+    return summary, out
 
 
 @pytest.fixture(scope="module")
@@ -166,14 +176,8 @@ def ray_cluster():
 
 @pytest.mark.blender
 @pytest.mark.ray
-def test_augment_on_ray_with_a_broken_program(ray_cluster, programs, tmp_path_factory):
-    out = tmp_path_factory.mktemp("ray")
-    pool = RayRenderPool(2, WorkerSettings(render=FAST), render_threads=1)
-    try:
-        summary = _augment(pool, programs, out)
-    finally:
-        pool.close()
-    _RUNS["ray"] = out
+def test_augment_on_ray_with_a_broken_program(ray_run):
+    summary, out = ray_run
     assert summary["materials"] == 4 and summary["done"] == 3 and summary["failed"] == 1
     assert "not valid" in summary["failures"]["sub/broken"]
     assert summary["token_counter"] == "estimate" and not summary["token_counter_exact"]
@@ -216,10 +220,9 @@ def test_augment_on_ray_with_a_broken_program(ray_cluster, programs, tmp_path_fa
 
 
 @pytest.mark.blender
-def test_every_output_program_renders_valid_again():
-    out = _RUNS.get("ray")
-    if out is None:
-        pytest.skip("needs test_augment_on_ray_with_a_broken_program")
+@pytest.mark.ray
+def test_every_output_program_renders_valid_again(ray_run):
+    out = ray_run[1]
     paths = sorted((out / "data").rglob("*.py"))
     pool = LocalRenderPool(2, WorkerSettings(render=FAST))
 
@@ -257,7 +260,8 @@ def _cancel_after_first_done(pool, programs, out):
 
 
 @pytest.mark.blender
-def test_resume_redoes_nothing_and_ends_like_an_uninterrupted_run(programs, tmp_path):
+@pytest.mark.ray
+def test_resume_redoes_nothing_and_ends_like_an_uninterrupted_run(ray_run, programs, tmp_path):
     pool = LocalRenderPool(1, WorkerSettings(render=FAST))
     try:
         _cancel_after_first_done(pool, programs, tmp_path)
@@ -273,12 +277,12 @@ def test_resume_redoes_nothing_and_ends_like_an_uninterrupted_run(programs, tmp_
     assert {p: (p.stat().st_ino, p.stat().st_mtime_ns) for p in kept} == kept
     ledger = _lines(tmp_path / "state.jsonl")
     assert len(ledger) == len({e["item"] for e in ledger}) == 4
-    if "ray" in _RUNS:  # same outputs as two Ray workers without interruption
-        files, summary_ray, jsonl = _outputs(_RUNS["ray"])
-        got_files, got_summary, got_jsonl = _outputs(tmp_path)
-        assert sorted(got_files) == sorted(files)
-        assert got_files == files  # programs and (deterministic) renders, byte for byte
-        assert got_summary == summary_ray and got_jsonl == jsonl
+    # the same outputs as two Ray workers without interruption
+    files, summary_ray, jsonl = _outputs(ray_run[1])
+    got_files, got_summary, got_jsonl = _outputs(tmp_path)
+    assert sorted(got_files) == sorted(files)
+    assert got_files == files  # programs and (deterministic) renders, byte for byte
+    assert got_summary == summary_ray and got_jsonl == jsonl
 
 
 @pytest.mark.blender

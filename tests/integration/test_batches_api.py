@@ -32,7 +32,9 @@ def _get(service, token, path):
     return resp
 
 
-def test_an_eval_batch_end_to_end(service):
+@pytest.fixture(scope="module")
+def eval_batch(service):
+    """bea's eval batch, submitted and waited for: (token, batch as created, batch done)."""
     token = service.token(name="bea")
     manifest = json.dumps({"image": "walls/brick.jpg", "program": "gt/brick.py",
                            "tags": ["brick"]}) + "\n"
@@ -43,8 +45,12 @@ def test_an_eval_batch_end_to_end(service):
     resp = _post(service, token, "eval", files, spec)
     assert resp.status_code == 201, resp.text
     batch = resp.json()
+    return token, batch, service.wait(token, batch["id"], timeout=600)
+
+
+def test_an_eval_batch_end_to_end(service, eval_batch):
+    token, batch, done = eval_batch
     assert batch["kind"] == "eval" and batch["state"] == "queued"
-    done = service.wait(token, batch["id"], timeout=600)
     assert done["state"] == "done", (done, service.logs())
     assert done["summary"]["runs"] == 2 and done["summary"]["failed"] == 0  # quick + oracle
     assert done["progress"]["items_total"] == 2 and done["progress"]["items_done"] == 2
@@ -138,12 +144,9 @@ def test_bad_batches_get_a_clear_4xx_and_queue_nothing(service, kind, files, spe
     assert _get(service, token, "/v1/batches").json()["batches"] == []
 
 
-def test_output_routes_refuse_traversal_and_internal_files(service):
-    token = service.token(name="bea")
-    batches = _get(service, token, "/v1/batches").json()["batches"]
-    if not batches:
-        pytest.skip("needs the eval batch of the test above")
-    bid = batches[0]["id"]
+def test_output_routes_refuse_traversal_and_internal_files(service, eval_batch):
+    token, batch, _ = eval_batch
+    bid = batch["id"]
     for name in ("../upload.jpg", "..%2F..%2Fdata", "state.jsonl/../../inputs/manifest.jsonl",
                  ".renders", "runs/quick/walls/brick/.renders", "batch.json.tmp",
                  "%2Fetc%2Fpasswd"):

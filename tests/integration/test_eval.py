@@ -93,13 +93,16 @@ def _stable(rows):
     return [{k: v for k, v in r.items() if k not in TIMES} for r in rows]
 
 
-_DONE = {}
+@pytest.fixture(scope="module")
+def uninterrupted(ray_cluster, dataset, cache, tmp_path_factory):
+    """The whole evaluation on Ray, uninterrupted: (summary, out folder). The resumed and
+    in-process runs below are compared to it (each test also passes run alone)."""
+    out = tmp_path_factory.mktemp("uninterrupted") / "eval"
+    return _evaluate(dataset, cache, out), out
 
 
-def test_report_agrees_with_the_runs(ray_cluster, dataset, cache, tmp_path):
-    out = tmp_path / "eval"
-    summary = _evaluate(dataset, cache, out)
-    _DONE["out"] = out
+def test_report_agrees_with_the_runs(uninterrupted):
+    summary, out = uninterrupted
     assert summary["items"] == 3 and summary["runs"] == 7  # 3 images x 2 configs + 1 oracle
     assert summary["failed"] == 2 and summary["done"] == 5  # the broken image, per config
     rows = _csv_rows(out)
@@ -152,9 +155,7 @@ def test_report_agrees_with_the_runs(ray_cluster, dataset, cache, tmp_path):
     assert "runs/oracle/walls/b/render.jpg" in sources
 
 
-def test_interrupted_evaluation_resumes(ray_cluster, dataset, cache, tmp_path):
-    if "out" not in _DONE:
-        pytest.skip("needs the uninterrupted run of the test above")
+def test_interrupted_evaluation_resumes(uninterrupted, dataset, cache, tmp_path):
     out = tmp_path / "eval"
 
     async def interrupted():
@@ -183,7 +184,7 @@ def test_interrupted_evaluation_resumes(ray_cluster, dataset, cache, tmp_path):
     assert sorted(e["item"] for e in lines) == sorted({e["item"] for e in lines})  # once each
     for item, mtime in kept.items():  # finished runs were not redone
         assert (out / "runs" / item / "result.json").stat().st_mtime_ns == mtime
-    assert _stable(_csv_rows(out)) == _stable(_csv_rows(_DONE["out"]))
+    assert _stable(_csv_rows(out)) == _stable(_csv_rows(uninterrupted[1]))
 
 
 def test_eval_spec_refuses_bad_configurations(dataset):
@@ -224,7 +225,7 @@ def test_eval_command_line(cache, tmp_path, monkeypatch):
     assert bad.returncode == 2 and "no such folder or manifest" in bad.stderr
 
 
-def test_local_farm_runs_items_side_by_side(dataset, cache, tmp_path):
+def test_local_farm_runs_items_side_by_side(uninterrupted, dataset, cache, tmp_path):
     """Items of a batch share one pool without mixing their renders (in-process workers)."""
     pool = LocalRenderPool(2, WorkerSettings(render=FAST))
     farm = Farm(pool, lambda m, t: LocalScorer(m, t), cache, FAST)
@@ -236,8 +237,8 @@ def test_local_farm_runs_items_side_by_side(dataset, cache, tmp_path):
         pool.close()
     assert summary["done"] == 3 and summary["failed"] == 1
     rows = {(r["config"], r["id"]): r for r in _csv_rows(tmp_path / "e")}
-    ray_rows = {(r["config"], r["id"]): r for r in _csv_rows(_DONE["out"])} if _DONE else {}
+    ray_rows = {(r["config"], r["id"]): r for r in _csv_rows(uninterrupted[1])}
     assert rows[("a", "stone")]["state"] == "done"
-    if ray_rows:  # same seed and spec as the Ray run's "lib": the same results
-        for key in ("selected_loss", "best_loss", "swd-pyramid"):
-            assert rows[("a", "stone")][key] == ray_rows[("lib", "stone")][key]
+    # same seed and spec as the Ray run's "lib": the same results
+    for key in ("selected_loss", "best_loss", "swd-pyramid"):
+        assert rows[("a", "stone")][key] == ray_rows[("lib", "stone")][key]

@@ -73,12 +73,18 @@ def _run(farm, image, out, spec=SPEC):
     return result, strip_timings(json.loads((out / "result.json").read_text()))
 
 
-_RESULTS = {}
+@pytest.fixture(scope="module")
+def reference(ray_cluster, image, cache, tmp_path_factory):
+    """The job on Ray with two render actors: (result, result.json without timings, out
+    folder). The tests below compare other ways of running it to this one, so each of them
+    also passes run alone."""
+    out = tmp_path_factory.mktemp("reference")
+    result, doc = _run(_ray_farm(2, cache), image, out)
+    return result, doc, out
 
 
-def test_end_to_end_on_ray(ray_cluster, image, cache, tmp_path):
-    result, doc = _run(_ray_farm(2, cache), image, tmp_path)
-    _RESULTS["two"] = doc
+def test_end_to_end_on_ray(reference):
+    result, doc, tmp_path = reference
     assert doc["schema_version"] == 1 and doc["metric"] == "appearance"
     assert 1 <= result.n <= SPEC.n and result.k <= SPEC.k
     assert result.correctness == pytest.approx(result.k / result.n)
@@ -92,20 +98,16 @@ def test_end_to_end_on_ray(ray_cluster, image, cache, tmp_path):
     assert (tmp_path / "best.py").read_text().startswith("# matfarm: dialect=named")
 
 
-def test_same_seed_same_result_with_one_worker(ray_cluster, image, cache, tmp_path):
-    if "two" not in _RESULTS:
-        pytest.skip("needs test_end_to_end_on_ray")
+def test_same_seed_same_result_with_one_worker(reference, image, cache, tmp_path):
     _, doc = _run(_ray_farm(1, cache), image, tmp_path)
-    assert doc == _RESULTS["two"]
+    assert doc == reference[1]
 
 
-def test_in_process_pool_gives_the_same_result(image, cache, tmp_path):
-    if "two" not in _RESULTS:
-        pytest.skip("needs test_end_to_end_on_ray")
+def test_in_process_pool_gives_the_same_result(reference, image, cache, tmp_path):
     farm = Farm(LocalRenderPool(2, WorkerSettings(render=FAST)),
                 lambda m, t: LocalScorer(m, t), cache, FAST)
     _, doc = _run(farm, image, tmp_path)
-    assert doc == _RESULTS["two"]
+    assert doc == reference[1]
 
 
 class KillingPool(RayRenderPool):
@@ -128,14 +130,12 @@ class KillingPool(RayRenderPool):
         return await super().next()
 
 
-def test_killed_render_actor_does_not_change_the_result(ray_cluster, image, cache, tmp_path):
-    if "two" not in _RESULTS:
-        pytest.skip("needs test_end_to_end_on_ray")
+def test_killed_render_actor_does_not_change_the_result(reference, image, cache, tmp_path):
     farm = _ray_farm(2, cache, KillingPool)
     pool = farm.pool
     _, doc = _run(farm, image, tmp_path)
     assert pool.killed == 1 and pool.stats.replaced >= 1 and pool.stats.retried >= 1
-    assert doc == _RESULTS["two"]
+    assert doc == reference[1]
 
 
 def _req(source, **kw):
@@ -199,10 +199,8 @@ def test_run_cli_rejects_bad_input_before_any_work(tmp_path, capsys):
     assert main(["run", str(bad), "--k", "5", "--n", "2"]) == 2
 
 
-def test_result_schema_round_trips(tmp_path):
+def test_result_schema_round_trips(reference):
     from matfarm.jobs.models import JobResult
 
-    if "two" not in _RESULTS:
-        pytest.skip("needs test_end_to_end_on_ray")
-    doc = dict(_RESULTS["two"], input="x", timings={}, workers=2)
+    doc = dict(reference[1], input="x", timings={}, workers=2)
     msgspec.convert(doc, JobResult)

@@ -18,27 +18,49 @@ ORACLE_SCRIPT = Path(__file__).with_name("render_blender341.py")
 
 
 def oracle_binary() -> str | None:
-    """Debian's Blender 3.x binary, if installed."""
+    """Debian's Blender 3.4.x binary (the release closest to the 3.3 API), if installed."""
     path = shutil.which("blender")
     if path is None:
         return None
     out = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=60)
-    return path if out.stdout.startswith("Blender 3.") else None
+    return path if out.stdout.startswith("Blender 3.4.") else None
 
 
 def render_oracle(program: Path, out: Path, samples: int = 16, resolution: int = 512,
                   timeout: float = 300) -> bytes:
     """Render ``program`` in Blender 3.4.1 with the studio scene; the JPEG's bytes."""
+    got = render_oracle_many([(program, out)], samples, resolution, timeout)[program]
+    if isinstance(got, str):
+        raise RuntimeError(f"oracle render of {program.name} failed: {got}")
+    return got
+
+
+def render_oracle_many(pairs: list[tuple[Path, Path]], samples: int = 16,
+                       resolution: int = 512, timeout: float = 600) -> dict[Path, bytes | str]:
+    """Render each ``(program, out)`` in one Blender 3.4.1 process; per program the JPEG's
+    bytes, or the error (a string) for a program that failed."""
     binary = oracle_binary()
     if binary is None:
-        raise RuntimeError("Debian's Blender 3.4.1 is not installed")
-    cmd = [binary, "-b", "--factory-startup", "--python", str(ORACLE_SCRIPT), "--",
-           str(program), str(out), "--samples", str(samples), "--resolution", str(resolution)]
+        raise RuntimeError("Debian's Blender 3.4.x is not installed (apt package 'blender')")
+    args = [str(x) for pair in pairs for x in pair]
+    cmd = [binary, "-b", "--factory-startup", "--python", str(ORACLE_SCRIPT), "--", *args,
+           "--samples", str(samples), "--resolution", str(resolution)]
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    if res.returncode != 0 or not out.is_file():
-        tail = "\n".join(res.stdout.splitlines()[-8:])
-        raise RuntimeError(f"oracle render of {program.name} failed ({res.returncode}): {tail}")
-    return out.read_bytes()
+    errors = {}
+    for line in res.stdout.splitlines():
+        if line.startswith("ORACLE-ERROR: "):
+            name, _, why = line[len("ORACLE-ERROR: "):].partition(": ")
+            errors[name] = why
+    out: dict[Path, bytes | str] = {}
+    for program, jpeg in pairs:
+        if str(program) in errors:
+            out[program] = errors[str(program)]
+        elif jpeg.is_file():
+            out[program] = jpeg.read_bytes()
+        else:
+            tail = "\n".join(res.stdout.splitlines()[-8:])
+            out[program] = f"no render (exit {res.returncode}): {tail}"
+    return out
 
 
 def _pixels(jpeg: bytes) -> np.ndarray:

@@ -1,32 +1,69 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""3.3 programs look the same in matfarm (bpy 5.0.1) as in Blender 3.4.1 (Debian's, the oracle).
+"""Every 3.3 corpus program looks the same in matfarm (bpy 5.0.1) as in Blender 3.4.1.
 
-Both sides render the same studio with Cycles on the CPU; the full distribution over the corpus
-is in BENCHMARKS.md (bench/fidelity_341.py). This test holds a subset that exercises the
-converted node types to thresholds that a broken conversion fails.
+Both sides render the same studio with Cycles on the CPU at :data:`SETTINGS`; Blender 3.4.1
+(Debian's, the oracle) renders the whole corpus in one process. A program passes when its
+pattern correlates (``corr_8px``) above :data:`CORR_MIN` and its tone and colour differ
+(``mae_8px``) below :data:`MAE_MAX`. The programs known to differ are listed with their
+measured values, the thresholds they are held to and why, in
+``known_render_differences.json``; a listed program that now meets the general thresholds
+fails too, so that the list stays exact. The full distribution at 512 px is in
+BENCHMARKS.md (``bench/fidelity_341.py``).
 """
 
 from __future__ import annotations
+
+import json
+from pathlib import Path
 
 import pytest
 
 from matfarm.workers.studio import RenderSettings
 from tests.conftest import CORPUS_33, request
-from tests.oracle.fidelity import compare, oracle_binary, render_oracle
+from tests.oracle.fidelity import compare, oracle_binary, render_oracle_many
 
 pytestmark = [pytest.mark.blender, pytest.mark.oracle,
               pytest.mark.skipif(oracle_binary() is None,
-                                 reason="Debian's Blender 3.4.1 (apt package 'blender') is absent")]
+                                 reason="Debian's Blender 3.4.x (apt package 'blender') is absent")]
 
-SETTINGS = RenderSettings(samples=16)
-SUBSET = sorted(CORPUS_33.glob("*.py"))[::4]
+SETTINGS = RenderSettings(samples=16, resolution=256)
+CORR_MIN = 0.95
+MAE_MAX = 0.05
+PROGRAMS = sorted(CORPUS_33.glob("*.py"))
+KNOWN = json.loads((Path(__file__).with_name("known_render_differences.json")).read_text())
 
 
-@pytest.mark.parametrize("path", SUBSET, ids=[p.stem for p in SUBSET])
-def test_matches_blender_341(supervisor, path, tmp_path):
+@pytest.fixture(scope="module")
+def oracle_renders(tmp_path_factory):
+    """Blender 3.4.1's render of every corpus program (bytes, or the error as a string)."""
+    out = tmp_path_factory.mktemp("oracle")
+    return render_oracle_many([(p, out / f"{p.stem}.jpg") for p in PROGRAMS],
+                              samples=SETTINGS.samples, resolution=SETTINGS.resolution,
+                              timeout=1200)
+
+
+def test_the_known_differences_name_corpus_programs():
+    names = {p.stem for p in PROGRAMS}
+    assert set(KNOWN["programs"]) <= names, set(KNOWN["programs"]) - names
+    for name, entry in KNOWN["programs"].items():
+        assert entry["reason"] and entry["corr_min"] < CORR_MIN or entry["mae_max"] > MAE_MAX, \
+            name
+
+
+@pytest.mark.parametrize("path", PROGRAMS, ids=[p.stem for p in PROGRAMS])
+def test_matches_blender_341(supervisor, oracle_renders, path):
+    oracle = oracle_renders[path]
+    assert isinstance(oracle, bytes), f"Blender 3.4.1 could not render {path.name}: {oracle}"
     ours = supervisor.render(request(path.read_text(), SETTINGS))
-    assert ours.valid, ours.reason
-    oracle = render_oracle(path, tmp_path / "oracle.jpg", samples=SETTINGS.samples)
+    assert ours.error_kind is None and ours.jpeg, ours.reason
     diff = compare(oracle, ours.jpeg)
-    assert diff["corr_8px"] > 0.95, diff
-    assert diff["mae_8px"] < 0.05, diff
+    known = KNOWN["programs"].get(path.stem)
+    if known is None:
+        assert diff["corr_8px"] > CORR_MIN, diff
+        assert diff["mae_8px"] < MAE_MAX, diff
+        return
+    assert diff["corr_8px"] > known["corr_min"], (known["reason"], diff)
+    assert diff["mae_8px"] < known["mae_max"], (known["reason"], diff)
+    assert not (diff["corr_8px"] > CORR_MIN and diff["mae_8px"] < MAE_MAX), (
+        f"{path.stem} now matches Blender 3.4.1: take it out of known_render_differences.json",
+        diff)

@@ -104,6 +104,7 @@ def test_deterministic_across_scorers(textures):
     assert a == b
 
 
+@pytest.mark.gpu
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device")
 def test_cuda_matches_cpu(textures):
     cpu = Scorer("texture-swd", textures["blobs"], SMALL).score(textures["grain"]).values[0]
