@@ -162,8 +162,19 @@ class FinalizeContext:
         """Set an attribute on the current node."""
         raise NotImplementedError
 
-    def math(self, op: str, a: Any, b: Any = 0.0) -> Any:  # pragma: no cover - interface
-        """``op`` of a Math node (MULTIPLY, POWER, ...) applied to a and b."""
+    def stored(self, key: str) -> Any:  # pragma: no cover - interface
+        """The value an input holds whether or not it is linked: a deferred 3.3 input's
+        recorded value, else the current input ``key``'s own value."""
+        raise NotImplementedError
+
+    def math(self, op: str, a: Any, b: Any = 0.0,
+             clamp: bool = False) -> Any:  # pragma: no cover - interface
+        """``op`` of a Math node (MULTIPLY, POWER, ...) applied to a and b; ``clamp`` sets
+        the node's clamp flag (result limited to [0, 1])."""
+        raise NotImplementedError
+
+    def clamp(self, value: Any, lo: float, hi: float) -> Any:  # pragma: no cover - interface
+        """``value`` limited to [lo, hi] (a Clamp node, MINMAX, when linked)."""
         raise NotImplementedError
 
     def mix(self, fac: Any, a: Any, b: Any) -> Any:  # pragma: no cover - interface
@@ -183,27 +194,32 @@ class FinalizeContext:
 
 def _finalize_musgrave(ctx: FinalizeContext) -> None:
     kind = ctx.attr("musgrave_type")
-    lac = ctx.math("MAXIMUM", ctx.value("Lacunarity"), 1e-5)
-    dim = ctx.math("MAXIMUM", ctx.value("Dimension"), 1e-5)
+    # Blender's guard node is Maximum(x, -1e-5); a constant is clamped to at least 1e-5.
+    lac, dim = ctx.value("Lacunarity"), ctx.value("Dimension")
+    lac = max(lac, 1e-5) if ctx.is_const(lac) else ctx.math("MAXIMUM", lac, -1e-5)
+    dim = max(dim, 1e-5) if ctx.is_const(dim) else ctx.math("MAXIMUM", dim, -1e-5)
     ctx.set("Lacunarity", lac)
     ctx.set("Roughness", ctx.math("POWER", lac, ctx.math("MULTIPLY", dim, -1.0)))
     detail = ctx.value("Detail")
     ridged = kind in ("RIDGED_MULTIFRACTAL", "HETERO_TERRAIN")
     if ctx.is_const(detail):
-        if ridged or detail >= 1.0:
-            ctx.set("Detail", min(detail - 1.0, 14.0) if detail > 1.0 or not ridged else detail)
+        if detail >= 1.0:
+            ctx.set("Detail", min(detail - 1.0, 14.0))
             return
-        ctx.set("Detail", 0.0)
-        scale = detail
+        ctx.set("Detail", detail if ridged else 0.0)
+        if ridged:
+            return
+        scale, rest = detail, 1.0 - detail
     else:
         step = ctx.math("GREATER_THAN", detail, 1.0) if ridged else 1.0
         ctx.set("Detail", ctx.math("MINIMUM", ctx.math("SUBTRACT", detail, step), 14.0))
         if ridged:
             return
-        scale = ctx.math("MINIMUM", ctx.math("MAXIMUM", detail, 0.0), 1.0)
+        scale = ctx.clamp(detail, 0.0, 1.0)
+        rest = ctx.math("SUBTRACT", 1.0, detail, clamp=True) if kind == "MULTIFRACTAL" else 0.0
     if kind == "MULTIFRACTAL":
         ctx.reroute_output("Fac", lambda fac: ctx.math(
-            "ADD", ctx.math("MULTIPLY", fac, scale), ctx.math("SUBTRACT", 1.0, scale)))
+            "ADD", ctx.math("MULTIPLY", fac, scale), rest))
     else:
         ctx.reroute_output("Fac", lambda fac: ctx.math("MULTIPLY", fac, scale))
 
@@ -231,22 +247,34 @@ def _finalize_principled(ctx: FinalizeContext) -> None:
         ctx.set("Subsurface Scale", 0.05)
         ctx.set("Subsurface Weight", 0.0)
     else:
-        base = ctx.mix(sss, base, sss_color)
-        ctx.set("Base Color", base)
+        # Blender's specular-tint step that follows sees the Base Color as the subsurface step
+        # left its stored value (the mix of the stored values), not the link it inserted.
+        stored = ctx.mix(ctx.stored("Subsurface"), ctx.stored("Base Color"),
+                         ctx.stored("Subsurface Color"))
+        ctx.set("Base Color", ctx.mix(sss, base, sss_color))
         ctx.set("Subsurface Weight", 1.0)
         ctx.set("Subsurface Scale", sss)
-    # Specular tint: a float blend towards the (metallic-adjusted) base colour.
+        base = stored
+    _specular_tint(ctx, base, metallic)
+
+
+def _specular_tint(ctx: FinalizeContext, base: Any, metallic: Any) -> None:
+    """Specular Tint (float) -> colour mix(white, mix(base, white, metallic), tint), with the
+    nodes Blender's versioning inserts: no metallic mix when Metallic is a constant <= 0."""
     tint = ctx.value("Specular Tint")
     if ctx.is_const(tint) and tint <= 0.0:
         ctx.set("Specular Tint", _WHITE)
+        return
+    if ctx.is_const(metallic) and metallic <= 0.0 and not ctx.is_const(base):
+        metallic_mix = base
     else:
-        ctx.set("Specular Tint", ctx.mix(tint, _WHITE, ctx.mix(metallic, base, _WHITE)))
+        metallic_mix = ctx.mix(metallic, base, _WHITE)
+    ctx.set("Specular Tint", ctx.mix(tint, _WHITE, metallic_mix))
 
 
 def _finalize_noise(ctx: FinalizeContext) -> None:
     # 3.x clamped Noise roughness to [0, 1] internally; 4.1 versioning makes that explicit.
-    ctx.set("Roughness", ctx.math("MINIMUM", ctx.math("MAXIMUM", ctx.value("Roughness"), 0.0),
-                                  1.0))
+    ctx.set("Roughness", ctx.clamp(ctx.value("Roughness"), 0.0, 1.0))
 
 
 def _finalize_sharp(ctx: FinalizeContext) -> None:

@@ -1143,14 +1143,30 @@ class _Finalizer(compat.FinalizeContext):
         else:
             sock.default_value = value
 
-    def math(self, op: str, a: Any, b: Any = 0.0) -> Any:
+    def stored(self, key: str) -> Any:
+        d = self.proxy._deferred.get(key)
+        return d._value if d is not None else _plain(self._input(key).default_value)
+
+    def math(self, op: str, a: Any, b: Any = 0.0, clamp: bool = False) -> Any:
         if self.is_const(a) and self.is_const(b):
-            return _MATH[op](float(a), float(b))
+            v = _MATH[op](float(a), float(b))
+            return min(max(v, 0.0), 1.0) if clamp else v
         node = self._new_node("ShaderNodeMath")
         node.operation = op
+        node.use_clamp = clamp
         self._feed(node.inputs[0], a)
         self._feed(node.inputs[1], b)
         return _Handle(node.outputs[0])
+
+    def clamp(self, value: Any, lo: float, hi: float) -> Any:
+        if self.is_const(value):
+            return min(max(float(value), lo), hi)
+        node = self._new_node("ShaderNodeClamp")
+        node.clamp_type = "MINMAX"
+        self._feed(_find_socket(node.inputs, "Value"), value)
+        _find_socket(node.inputs, "Min").default_value = lo
+        _find_socket(node.inputs, "Max").default_value = hi
+        return _Handle(_find_socket(node.outputs, "Result"))
 
     def mix(self, fac: Any, a: Any, b: Any) -> Any:
         if self.is_const(fac) and self.is_const(a) and self.is_const(b):
@@ -1166,9 +1182,7 @@ class _Finalizer(compat.FinalizeContext):
     def reroute_output(self, new_id: str, through: Callable[[Any], Any]) -> None:
         out = _find_socket(self.node.outputs, new_id)
         targets = [lk.to_socket for lk in out.links]
-        if not targets:
-            return
-        result = through(_Handle(out))
+        result = through(_Handle(out))  # built even when nothing is linked, as Blender does
         for link in list(out.links):
             if link.to_socket in targets:
                 self.links.remove(link)
