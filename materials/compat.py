@@ -336,6 +336,13 @@ SHIMS: dict[str, NodeShim] = {
     "ShaderNodeBump": NodeShim(
         "ShaderNodeBump", "ShaderNodeBump", input_init={"Filter Width": 1.0},
         note="ShaderNodeBump: Filter Width 1.0 as 4.4 versioning gives 3.x files"),
+    "ShaderNodeTexSky": NodeShim(
+        "ShaderNodeTexSky", "ShaderNodeTexSky",
+        enums={"sky_type": {"NISHITA": "SINGLE_SCATTERING"}},
+        note="ShaderNodeTexSky: NISHITA -> SINGLE_SCATTERING (5.0)"),
+    "ShaderNodeOutputAOV": NodeShim(
+        "ShaderNodeOutputAOV", "ShaderNodeOutputAOV", attrs={"name": "aov_name"},
+        note="ShaderNodeOutputAOV: name (the AOV's name in 3.x) -> aov_name"),
     "ShaderNodeSubsurfaceScattering": NodeShim(
         "ShaderNodeSubsurfaceScattering", "ShaderNodeSubsurfaceScattering",
         enums={"falloff": _SSS_ENUM}),

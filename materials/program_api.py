@@ -17,7 +17,7 @@ from __future__ import annotations
 import functools
 import json
 import math
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -635,7 +635,7 @@ class NodeProxy:
 
     def __getattr__(self, name: str) -> Any:
         node = self._node
-        if name in NODE_FIELDS:
+        if name in NODE_FIELDS and name not in self._renamed():
             return _plain(getattr(node, name))
         if name in self._attrs33:
             return self._attrs33[name]
@@ -649,7 +649,7 @@ class NodeProxy:
         if name == "node_tree":
             self._set_group(value)
             return
-        if name in NODE_FIELDS:
+        if name in NODE_FIELDS and name not in self._renamed():
             setattr(node, name, value)
             return
         if name in self._attrs33:
@@ -667,6 +667,10 @@ class NodeProxy:
 
     def _map_attr(self, name: str) -> str:
         return self._shim.attrs.get(name, name) if self._shim else name
+
+    def _renamed(self) -> Mapping[str, str]:
+        """3.3 attributes with a new name (a 3.3 node attribute may shadow a Node field)."""
+        return self._shim.attrs if self._shim else {}
 
     def _set_group(self, value: Any) -> None:
         if not isinstance(value, GroupRef):

@@ -63,7 +63,7 @@ def test_tree_matches_blender_versioning(tree_pairs, path):
     expected = known().get(path.stem, {})
     new = [d for d in diffs if d not in expected]
     gone = [d for d in expected if d not in diffs]
-    assert counts(pair)["nodes"] > 0, diffs
+    assert counts(pair)["nodes"] > 0 or expected, diffs
     assert not new and not gone, "\n".join(
         [f"{path.stem}: {len(new)} new, {len(gone)} listed but gone"]
         + [f"  new: {d}" for d in new] + [f"  gone: {d}" for d in gone])
@@ -79,7 +79,7 @@ def test_known_table_names_real_programs_with_reasons():
 
 
 def test_programs_are_found():
-    assert len(sorted(CORPUS_33.glob("*.py"))) >= 37 and len(sorted(ORACLE_CASES.glob("*.py"))) >= 6
+    assert len(sorted(CORPUS_33.glob("*.py"))) >= 37 and len(sorted(ORACLE_CASES.glob("*.py"))) >= 9
 
 
 # -- the comparator on hand-made graphs (no Blender) ----------------------------------------

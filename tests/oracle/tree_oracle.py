@@ -35,6 +35,8 @@ ABS_TOL = 1e-4
 REL_TOL = 1e-4
 BLENDER = "Blender"  # the side read from the versioned 3.4.1 file
 OURS = "matfarm"
+OUTPUT_PARAMETER_TYPES = ("ShaderNodeNormal",)
+"""Nodes with a vector output value set by the program, which ``describe_tree`` leaves out."""
 
 
 class NodeExtra(msgspec.Struct, frozen=True):
@@ -47,6 +49,8 @@ class NodeExtra(msgspec.Struct, frozen=True):
     """Every output socket identifier, in order."""
     unavailable: list[str] = []
     """Inputs the node's mode hides (a value difference there has no effect)."""
+    output_values: dict[str, Any] = {}
+    """Output values that are parameters and ``describe_tree`` leaves out (Normal node)."""
 
 
 class TreeSide(msgspec.Struct, frozen=True):
@@ -92,10 +96,13 @@ def _read(bpy: Any, material: Any) -> TreeSide:
     from matfarm.workers.describe import describe_tree
 
     tree = material.node_tree
-    nodes = {n.name: NodeExtra(mute=bool(n.mute), inputs=[s.identifier for s in n.inputs],
-                               outputs=[s.identifier for s in n.outputs],
-                               unavailable=[s.identifier for s in n.inputs if s.is_unavailable])
-             for n in tree.nodes}
+    nodes = {n.name: NodeExtra(
+        mute=bool(n.mute), inputs=[s.identifier for s in n.inputs],
+        outputs=[s.identifier for s in n.outputs],
+        unavailable=[s.identifier for s in n.inputs if s.is_unavailable],
+        output_values={s.identifier: [float(x) for x in s.default_value] for s in n.outputs
+                       if n.bl_idname in OUTPUT_PARAMETER_TYPES and s.type == "VECTOR"})
+        for n in tree.nodes}
     props = {}
     for name in sorted(MATERIAL_FIELDS):
         if hasattr(material, name):
@@ -317,6 +324,7 @@ def _extra_diffs(a: NodeExtra | None, b: NodeExtra | None) -> list[str]:
     if a is None or b is None:
         return []
     out = _dict_diffs("muted", {"": a.mute}, {"": b.mute})
+    out += _dict_diffs("output", a.output_values, b.output_values)
     for what, xs, ys in (("input", a.inputs, b.inputs), ("output", a.outputs, b.outputs)):
         out += [f"{what} socket {s} only in {BLENDER}" for s in xs if s not in ys]
         out += [f"{what} socket {s} only in {OURS}" for s in ys if s not in xs]
@@ -385,6 +393,8 @@ def counts(pair: TreePair) -> dict[str, int]:
         a, b = ga.node(x), gb.node(y)
         values += len(set(a.inputs) | set(b.inputs)) + len(set(a.attrs) | set(b.attrs))
         values += len(set(a.outputs) | set(b.outputs)) + 1  # + mute
+        extra = pair.blender.nodes.get(x)
+        values += len(extra.output_values) if extra is not None else 0
         values += len(a.ramp.stops) * 2 + 3 if a.ramp is not None else 0
         values += sum(len(c) for c in a.curves.curves) + 1 if a.curves is not None else 0
     return {"nodes": len(pairs), "links": len(ga.links), "values": values}
