@@ -4,14 +4,17 @@
 1. ``build_blender341.py`` runs each 3.3-style program in Debian's Blender 3.4.1 and saves the
    material as a ``.blend`` (:func:`build_blends`).
 2. In one bpy 5.0.1 process (``python -m tests.oracle.tree_oracle collect``, :func:`collect`),
-   matfarm's in-process worker runs each program (``BlenderWorker.handle`` with
-   ``describe=True``, the worker's own execute and describe path) and then each ``.blend`` is
-   opened with ``bpy.ops.wm.open_mainfile``, so Blender versions it on load; both trees are
-   read with ``workers/describe.py``'s ``describe_tree``. The worker's studio goes with the
-   first opened file, so every matfarm tree is built first.
+   matfarm runs each program as its worker does (a ``BlenderWorker``'s fresh material,
+   ``execute_program``: sandbox, dialect detection, 3.3 conversions), and then each ``.blend``
+   is opened with ``bpy.ops.wm.open_mainfile``, so Blender versions it on load. Both trees are
+   read with ``workers/describe.py``'s ``describe_tree`` plus what it leaves out (mute, socket
+   sets, unavailable inputs, Normal output, material settings). The worker's studio goes with
+   the first opened file, so every matfarm tree is built first; the process is a child of the
+   test, whose own bpy state is left alone (:func:`collect_in_child`).
 3. :func:`compare` matches the nodes of the two graphs (:func:`match_nodes`) and lists every
    difference in node types, links (socket identifiers), unlinked input values, node
-   properties, Value/RGB outputs, colour ramps and curves as one readable line each.
+   properties, output values, colour ramps, curves, labels, mute, socket sets and material
+   settings as one readable line each.
 
 The comparison is plain Python over :class:`MaterialGraph` values and needs no bpy.
 """
@@ -149,8 +152,13 @@ def collect(programs: list[Path], blend_dir: Path, workdir: Path) -> dict[str, T
         elif not blend.is_file():
             pairs[stem] = TreePair(matfarm=mine, error=f"Blender 3.4.1 wrote no {blend.name}")
         else:
-            bpy.ops.wm.open_mainfile(filepath=str(blend), load_ui=False)
-            pairs[stem] = TreePair(matfarm=mine, blender=_read(bpy, bpy.data.materials["Material"]))
+            try:
+                bpy.ops.wm.open_mainfile(filepath=str(blend), load_ui=False)
+                theirs = _read(bpy, bpy.data.materials["Material"])
+            except (RuntimeError, KeyError) as err:  # one unreadable file spoils no other
+                pairs[stem] = TreePair(matfarm=mine, error=f"bpy 5.0.1: {blend.name}: {err}")
+                continue
+            pairs[stem] = TreePair(matfarm=mine, blender=theirs)
     return pairs
 
 
@@ -184,7 +192,8 @@ def _links_by_source(g: MaterialGraph) -> dict[str, dict[str, list[GraphLink]]]:
 
 
 class _Matcher:
-    """Pairs nodes of two graphs: outputs first, then along links, then by type in order."""
+    """Pairs nodes of two graphs: outputs first, then along links, then by name, then by type
+    and likeness."""
 
     def __init__(self, a: MaterialGraph, b: MaterialGraph) -> None:
         self.types_a = {n.name: n.type for n in a.nodes}
