@@ -7,7 +7,8 @@ pattern correlates (``corr_8px``) above :data:`CORR_MIN` and its tone and colour
 (``mae_8px``) below :data:`MAE_MAX`. The programs known to differ are listed with their
 measured values, the thresholds they are held to and why, in
 ``known_render_differences.json``; a listed program that now meets the general thresholds
-fails too, so that the list stays exact. The full distribution at 512 px is in
+fails too, so that the list stays exact; a listed program is still held to its own bounds
+on pattern, tone and mean colour (``mean_rgb_diff``). The full distribution at 512 px is in
 BENCHMARKS.md (``bench/fidelity_341.py``).
 """
 
@@ -46,8 +47,8 @@ def test_the_known_differences_name_corpus_programs():
     names = {p.stem for p in PROGRAMS}
     assert set(KNOWN["programs"]) <= names, set(KNOWN["programs"]) - names
     for name, entry in KNOWN["programs"].items():
-        assert entry["reason"] and entry["corr_min"] < CORR_MIN or entry["mae_max"] > MAE_MAX, \
-            name
+        assert entry["reason"], name
+        assert entry["corr_min"] < CORR_MIN or entry["mae_max"] > MAE_MAX, name
 
 
 @pytest.mark.parametrize("path", PROGRAMS, ids=[p.stem for p in PROGRAMS])
@@ -64,6 +65,7 @@ def test_matches_blender_341(supervisor, oracle_renders, path):
         return
     assert diff["corr_8px"] > known["corr_min"], (known["reason"], diff)
     assert diff["mae_8px"] < known["mae_max"], (known["reason"], diff)
+    assert diff["mean_rgb_diff"] < known["rgb_max"], (known["reason"], diff)
     assert not (diff["corr_8px"] > CORR_MIN and diff["mae_8px"] < MAE_MAX), (
         f"{path.stem} now matches Blender 3.4.1: take it out of known_render_differences.json",
         diff)
