@@ -9,18 +9,21 @@ makes a metric agree less fails.
 
 from __future__ import annotations
 
+import asyncio
 import io
 from pathlib import Path
 
 import pytest
 from PIL import Image
 
+from matfarm.actors.pool import LocalRenderPool
+from matfarm.jobs import library_index
 from matfarm.jobs.library_index import RANKING_SETTINGS
 from matfarm.materials.library import entries
 from matfarm.scoring import ScoringConfig, get_metric
 from matfarm.scoring.agreement import agreement, distance_table, load_judged
 from matfarm.scoring.images import load_image, pil_to_tensor
-from tests.conftest import request
+from matfarm.workers.supervisor import WorkerSettings
 
 pytestmark = pytest.mark.blender
 ROOT = Path(__file__).resolve().parents[2]
@@ -38,17 +41,23 @@ def photos():
 
 
 @pytest.fixture(scope="module")
-def library_renders(supervisor):
-    """``{stem: image}`` of the judged library materials at the ranking preset."""
+def library_renders(library_cache):
+    """``{stem: image}`` of the judged library materials at the ranking preset, as the
+    library sampler renders them (the session's library cache)."""
     by_stem = {e.path.stem: e for e in entries()}
     missing = [m for m in JUDGED.materials if m not in by_stem]
     assert not missing, f"judged materials no longer in the library: {missing}"
+    pool = LocalRenderPool(2, WorkerSettings(render=RANKING_SETTINGS))
+    try:
+        items = asyncio.run(library_index.library_renders(pool, library_cache))
+    finally:
+        pool.close()
     out = {}
-    for stem in JUDGED.materials:
-        res = supervisor.render(request(by_stem[stem].source, RANKING_SETTINGS))
-        assert res.jpeg, f"{stem}: {res.error_kind}: {res.reason}"
-        with Image.open(io.BytesIO(res.jpeg)) as img:
-            out[stem] = pil_to_tensor(img)
+    jpegs = {by_stem[stem].key: stem for stem in JUDGED.materials}
+    for key, _, _, jpeg in items:
+        if key in jpegs:
+            with Image.open(io.BytesIO(jpeg)) as img:
+                out[jpegs[key]] = pil_to_tensor(img)
     return out
 
 

@@ -1,15 +1,26 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The shipped library: enough materials and families, each valid under the default preset."""
+"""The shipped library: enough materials and families, each valid under the default preset.
+
+Rendering all of them at the default preset takes 15-20 minutes here, so validity is recorded
+per material by ``materials/data/verify_library.py`` (keyed by what it depends on) and checked
+from the records; a rotating twelfth of the library is rendered again every run.
+"""
 
 from __future__ import annotations
 
+from datetime import date
+
 import pytest
 
+from matfarm.materials.data import verify_library
 from matfarm.materials.library import entries, families
 from tests.conftest import FULL, request
 
 pytestmark = pytest.mark.blender
 ENTRIES = entries()
+ROTATION = 15
+"""Every library material is rendered again in CI once per this many days."""
+SAMPLE = ENTRIES[date.today().toordinal() % ROTATION::ROTATION]
 
 
 def test_library_size_and_families():
@@ -23,8 +34,28 @@ def test_library_size_and_families():
         assert e.name and e.family and e.tags, e.key
 
 
-@pytest.mark.parametrize("entry", ENTRIES, ids=[e.key for e in ENTRIES])
+def test_every_material_is_recorded_valid_at_the_default_preset():
+    """The records of materials/data/verify_library.py: one per material, current (same
+    program, studio, preset and bpy), and valid."""
+    records = verify_library.load()["materials"]
+    stale = [e.key for e in ENTRIES
+             if {k: records.get(e.key, {}).get(k) for k in verify_library.depends(e.source)}
+             != verify_library.depends(e.source)]
+    assert not stale, (f"{len(stale)} library materials have no current validity record: "
+                       "render them with `.venv/bin/python materials/data/verify_library.py "
+                       f"--write --only {' '.join(stale)}`")
+    invalid = {e.key: records[e.key]["error"] for e in ENTRIES if not records[e.key]["valid"]}
+    assert not invalid, invalid
+    assert set(records) == {e.key for e in ENTRIES}, "records of materials that are gone"
+
+
+@pytest.mark.parametrize("entry", SAMPLE, ids=[e.key for e in SAMPLE])
 def test_library_material_is_valid(supervisor, entry):
+    """A rotating sample (another twelfth or so of the library each day; all of it over
+    ROTATION days) rendered again: valid, and its JPEG the size recorded (renders are
+    deterministic; 2 % allows another CPU's floating point)."""
     res = supervisor.render(request(entry.source, FULL))
     assert res.valid, f"{entry.key}: {res.error_kind}: {res.reason}"
     assert res.dialect == "5.0" and res.compat == ()
+    recorded = verify_library.load()["materials"][entry.key]["jpeg_bytes"]
+    assert abs(len(res.jpeg) - recorded) <= 0.02 * recorded, (len(res.jpeg), recorded)
