@@ -7,13 +7,14 @@ starts its own ``redis-server`` under ``MATFARM_DATA_DIR/redis`` (AOF on, Unix s
 runner``), and the HTTP API with the web UI at ``http://HOST:PORT/``. That Redis and the runner
 end with the service, however it ends (even SIGKILL); a second service on the same data folder
 refuses to start while the first runs. Stopping it (Ctrl-C, SIGTERM) stops the runner without
-ending its jobs: the next runner resumes them.
+ending its jobs: the next runner resumes them. A hangup (SIGHUP) counts as SIGTERM.
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
+import os
 import signal
 import subprocess
 import sys
@@ -68,7 +69,9 @@ def _runner(env: Any, store: Any, args: argparse.Namespace) -> int:
 
     async def main() -> None:
         loop = asyncio.get_running_loop()
-        for sig in (signal.SIGTERM, signal.SIGINT):
+        # SIGHUP too, whatever disposition was inherited (nohup ignores it): a closed terminal
+        # stops the runner as cleanly as Ctrl-C
+        for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
             loop.add_signal_handler(sig, stop.set)
         await runner.run(stop)
 
@@ -97,6 +100,9 @@ def _serve(env: Any, store: Any, args: argparse.Namespace) -> int:
                                         auth_window_s=env.auth_window_s))
     sys.stderr.write(f"matfarm serve: http://{args.host}:{args.port}/ (API under /v1,"
                      " docs at /docs)\n")
+    # a hangup stops the service like SIGTERM (uvicorn's graceful stop, then the local Redis
+    # and the runner go with it), also where SIGHUP was inherited ignored (nohup)
+    signal.signal(signal.SIGHUP, lambda *_: os.kill(os.getpid(), signal.SIGTERM))
     try:
         uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     finally:
