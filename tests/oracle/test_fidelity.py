@@ -56,7 +56,10 @@ def test_matches_blender_341(supervisor, oracle_renders, path):
     oracle = oracle_renders[path]
     assert isinstance(oracle, bytes), f"Blender 3.4.1 could not render {path.name}: {oracle}"
     ours = supervisor.render(request(path.read_text(), SETTINGS))
-    assert ours.error_kind is None and ours.jpeg, ours.reason
+    # The 12,000-byte validity rule is the paper's rule for 512x512 JPEGs; at 256 px a
+    # textured render can fall under it, so "degenerate" is not a failure here: only
+    # the picture is compared.
+    assert ours.error_kind in (None, "degenerate") and ours.jpeg, ours.reason
     diff = compare(oracle, ours.jpeg)
     known = KNOWN["programs"].get(path.stem)
     if known is None:
