@@ -53,6 +53,9 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     seed: int = 0
     library_top: int = 5
     """Library sampler: how many nearest materials to vary."""
+    colour_fit: bool = True
+    """Library sampler: fit those materials' colours to the input before they are tried
+    (``jobs.colour_fit``; a few 128 px renders per material)."""
 
     def check(self) -> JobSpec:
         """Raise InputError for values out of bounds; returns self."""
@@ -129,6 +132,25 @@ class Best(msgspec.Struct, frozen=True, kw_only=True):
     vlmaterial_approximations: list[str] = []
 
 
+class FitRecord(msgspec.Struct, frozen=True, kw_only=True):
+    """What one colour fit did (``result.json``'s ``colour_fits``; ``jobs.colour_fit``)."""
+
+    key: str
+    params: list[str]
+    """The colour parameters moved (empty: the material has none, it was kept)."""
+    shift: list[float]
+    """The chosen ``(log_gain_r, log_gain_g, log_gain_b, log_contrast)``."""
+    renders: int
+    lab_distance_before: float | None
+    """Mean CIELAB distance, photo to the material as it was."""
+    lab_distance_after: float | None
+    """The same for the material the fit chose."""
+    spread_before: float | None
+    """The render's L* spread as it was (the photo's: ``target_spread``)."""
+    spread_after: float | None
+    target_spread: float
+
+
 class JobResult(msgspec.Struct, frozen=True, kw_only=True):
     """``result.json``."""
 
@@ -149,6 +171,9 @@ class JobResult(msgspec.Struct, frozen=True, kw_only=True):
     mcmc: list[Proposal]
     best: Best | None
     timings: dict[str, float]
-    """Seconds per stage (``library_index``, ``sampling``, ``mcmc``, ``export``, ``total``)."""
+    """Seconds per stage (``library_index``, ``colour_fit``, ``sampling``, ``mcmc``,
+    ``export``, ``total``)."""
     workers: int
     matfarm_version: str
+    colour_fits: list[FitRecord] = []
+    """Library sampler: what the colour fit did to each material tried as a candidate."""

@@ -24,8 +24,9 @@ import msgspec
 from matfarm import __version__
 from matfarm.actors.pool import RenderPool
 from matfarm.errors import InputError
+from matfarm.jobs.colour_fit import fit_index
 from matfarm.jobs.library_index import build_index
-from matfarm.jobs.models import Best, JobResult, JobSpec
+from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
 from matfarm.jobs.pipeline import (
     Progress,
     Refinement,
@@ -157,11 +158,18 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
                target: bytes, settings: RenderSettings, scorer: Any,
                t_start: float) -> JobResult:
     timings: dict[str, float] = {}
+    fits: list[FitRecord] = []
     t0 = time.monotonic()
     if spec.sampler == "library":
         progress("library", {"state": "start"})
         index = await build_index(farm.pool, scorer, farm.cache_dir, settings.threads)
         timings["library_index"] = time.monotonic() - t0
+        if spec.colour_fit:
+            t0 = time.monotonic()
+            progress("colour_fit", {"state": "start"})
+            index, fits = await fit_index(index, min(spec.library_top, spec.n), target,
+                                          farm.pool, settings.threads)
+            timings["colour_fit"] = time.monotonic() - t0
         factory, options = functools.partial(LibrarySampler, index, spec.library_top), {}
     else:
         factory, options = model_factory(spec.model_choice(), farm.settings or load_settings(),
@@ -202,7 +210,8 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
                        correctness=sampling.correctness,
                        candidates=[t.record for t in sampling.tried],
                        selected=sampling.selected, mcmc=refinement.proposals, best=best,
-                       timings=timings, workers=farm.pool.size, matfarm_version=__version__)
+                       timings=timings, workers=farm.pool.size, matfarm_version=__version__,
+                       colour_fits=fits)
     (out / "result.json").write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
     return result
 

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import colorsys
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -141,8 +141,10 @@ def mcmc_subset(graph: MaterialGraph, rng: np.random.Generator,
 
 def mutate(graph: MaterialGraph, rng: np.random.Generator, mode: MutationMode | str = AUG,
            only: Sequence[str] | None = None,
-           fits: Callable[[MaterialGraph], bool] | None = None) -> Mutation:
-    """Perturb ``graph``'s parameters (all, or the ids in ``only``).
+           fits: Callable[[MaterialGraph], bool] | None = None,
+           keep: Collection[str] = ()) -> Mutation:
+    """Perturb ``graph``'s parameters (all, or the ids in ``only``), never those in ``keep``
+    (a library material's fitted colours, ``jobs.colour_fit``).
 
     MCMC mode without ``only`` draws its own subset first (:func:`mcmc_subset`). ``fits`` (for
     modes with a token budget) says whether a graph's program is short enough; parameters are
@@ -154,7 +156,7 @@ def mutate(graph: MaterialGraph, rng: np.random.Generator, mode: MutationMode | 
     wanted = None if only is None else set(only)
     values, drawn, changed = {}, [], []
     for p in mutable(graph):
-        if wanted is not None and p.id not in wanted:
+        if (wanted is not None and p.id not in wanted) or p.id in keep:
             continue
         if wanted is None:
             gate = mode.default_prob if p.at_default else mode.perturb_prob

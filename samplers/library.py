@@ -4,9 +4,11 @@
 The paper's nearest-neighbour baseline with parameter augmentation, for machines with no model.
 It needs a :class:`LibraryIndex`: every shipped material's graph and a render, with its loss
 against the input under the job's selection metric (``jobs.library_index`` builds it on the
-render pool, cached by content hash). Candidates, in order: the ``top`` best matches as they
-are, then augmentation-mode variants of them in turn (variant i of material j drawn with the
-generator seeded ``(seed, i)``), written as ``named`` programs.
+render pool, cached by content hash). Candidates, in order: the ``top`` best matches, then
+augmentation-mode variants of them in turn (variant i of material j drawn with the generator
+seeded ``(seed, i)``), written as ``named`` programs. Where the job fitted the best matches'
+colours to the input (``jobs.colour_fit``), the entries carry the fitted graphs, their origin
+reads ``library:<key>+colour``, and variants leave the fitted colours as they are.
 """
 
 from __future__ import annotations
@@ -32,6 +34,14 @@ class IndexEntry:
     graph: MaterialGraph
     loss: float
     """Selection-metric loss of its render against this job's input (lower is closer)."""
+    fitted: tuple[str, ...] = ()
+    """Colour parameters fitted to the input (``jobs.colour_fit``): ``source`` and ``graph``
+    carry the fitted colours, and variants keep them."""
+
+    @property
+    def label(self) -> str:
+        """Its key, with ``+colour`` when its colours were fitted."""
+        return f"{self.key}+colour" if self.fitted else self.key
 
 
 @dataclass(frozen=True)
@@ -58,11 +68,11 @@ class LibrarySampler:
         best = self.index.entries[:self.top]
         if i < self.top:
             entry = best[i]
-            return Candidate(index=i, source=entry.source, origin=f"library:{entry.key}")
+            return Candidate(index=i, source=entry.source, origin=f"library:{entry.label}")
         entry = best[(i - self.top) % self.top]
-        m = mutate(entry.graph, np.random.default_rng([seed, i]), AUG)
+        m = mutate(entry.graph, np.random.default_rng([seed, i]), AUG, keep=entry.fitted)
         return Candidate(index=i, source=to_named(m.graph),
-                         origin=f"aug:{entry.key}#{seed}.{i}")
+                         origin=f"aug:{entry.label}#{seed}.{i}")
 
     async def stream(self, request: SampleRequest) -> AsyncIterator[Candidate]:
         """Candidates 0..n-1; each variant is computed when asked for."""

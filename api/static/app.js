@@ -457,7 +457,7 @@ class JobView {
       if (data.error) this.notes.replaceChildren(errorBox({ message: data.error }));
       return TERMINAL.has(data.state);
     }
-    if (type === "library" || type === "sampler") this.stage.textContent = `${type}: ${data.state}`;
+    if (type === "library" || type === "colour_fit" || type === "sampler") this.stage.textContent = `${type}: ${data.state}`;
     if (type === "resume") {
       this.stage.textContent = `resumed by ${data.runner}, ${data.renders_kept ?? 0} renders kept`;
     }

@@ -70,6 +70,9 @@ def add_parser(sub: Any, name: str) -> None:
                         "least one); MCMC uses several with --mcmc-batch/--mcmc-chains > 1")
     p.add_argument("--library-top", type=int, default=5,
                    help="library sampler: nearest materials to vary")
+    p.add_argument("--no-colour-fit", dest="colour_fit", action="store_false",
+                   help="library sampler: try the nearest materials in their own colours "
+                        "(default: fitted to the photo's colours first)")
     p.add_argument("--local", action="store_true", help="no Ray: workers in this process")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="output directory (default: out/run-<image name>)")
@@ -93,6 +96,8 @@ class Bars:
         """Progress callback for the pipeline."""
         if stage == "library":
             line = "library  ranking the shipped materials against the image"
+        elif stage == "colour_fit":
+            line = "colour   fitting the nearest materials' colours to the image"
         elif stage == "sampler":
             line = f"sampler  starting {info['sampler']}"
         elif stage == "sampling":
@@ -191,6 +196,7 @@ def run(args: argparse.Namespace) -> int:
                        mcmc_chains=args.mcmc_chains, mcmc_batch=args.mcmc_batch,
                        p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
                        preset=args.preset, seed=args.seed, library_top=args.library_top,
+                       colour_fit=args.colour_fit,
                        model=args.model, adapter=args.adapter, prompt=args.prompt,
                        sampling=args.sampling, temperature=args.temperature,
                        top_k=args.top_k, top_p=args.top_p,

@@ -96,6 +96,16 @@ def test_end_to_end_on_ray(reference):
     with Image.open(tmp_path / "input.jpg") as img:
         assert img.size == (512, 512)
     assert (tmp_path / "best.py").read_text().startswith("# matfarm: dialect=named")
+    # the library sampler fitted the colours of the materials it tried (SPEC.n > top: all 5)
+    keys = [f.key for f in result.colour_fits]
+    assert len(keys) == 5 and len(set(keys)) == 5
+    for fit in result.colour_fits:
+        assert fit.params and fit.renders == 5, fit
+        assert fit.lab_distance_after <= fit.lab_distance_before, fit
+    for c in result.candidates:
+        expected = (f"library:{keys[c.index]}+colour" if c.index < 5
+                    else f"aug:{keys[(c.index - 5) % 5]}+colour#{SPEC.seed}.{c.index}")
+        assert c.origin == expected
 
 
 def test_same_seed_same_result_with_one_worker(reference, image, cache, tmp_path):
