@@ -56,6 +56,9 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     colour_fit: bool = True
     """Library sampler: fit those materials' colours to the input before they are tried
     (``jobs.colour_fit``; a few 128 px renders per material)."""
+    library_cross: int = 3
+    """Library sampler: every this-many-th variant recombines two of the nearest materials
+    (``materials.crossover``; 0: augmentation variants only)."""
 
     def check(self) -> JobSpec:
         """Raise InputError for values out of bounds; returns self."""
@@ -68,7 +71,8 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
                  (1 <= self.mcmc_batch <= 64, "mcmc_batch must be 1..64"),
                  (0.0 <= self.p_acc <= 1.0, "p_acc must be in [0, 1]"),
                  (self.preset in PRESETS, f"preset must be one of {sorted(PRESETS)}"),
-                 (1 <= self.library_top <= 100, "library_top must be 1..100")]
+                 (1 <= self.library_top <= 100, "library_top must be 1..100"),
+                 (0 <= self.library_cross <= 100, "library_cross must be 0..100")]
         for ok, message in rules:
             if not ok:
                 raise InputError(message)

@@ -170,7 +170,8 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
             index, fits = await fit_index(index, min(spec.library_top, spec.n), target,
                                           farm.pool, settings.threads)
             timings["colour_fit"] = time.monotonic() - t0
-        factory, options = functools.partial(LibrarySampler, index, spec.library_top), {}
+        factory, options = functools.partial(LibrarySampler, index, spec.library_top,
+                                             spec.library_cross), {}
     else:
         factory, options = model_factory(spec.model_choice(), farm.settings or load_settings(),
                                          farm.gpus, farm.resources)

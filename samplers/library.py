@@ -8,7 +8,11 @@ render pool, cached by content hash). Candidates, in order: the ``top`` best mat
 augmentation-mode variants of them in turn (variant i of material j drawn with the generator
 seeded ``(seed, i)``), written as ``named`` programs. Where the job fitted the best matches'
 colours to the input (``jobs.colour_fit``), the entries carry the fitted graphs, their origin
-reads ``library:<key>+colour``, and variants leave the fitted colours as they are.
+reads ``library:<key>+colour``, and variants leave the fitted colours as they are. Every
+``cross_every``-th variant (default 3; 0: none) is a structural one instead
+(``materials.crossover``): the material recombined with another of the best, its origin
+``cross:<a>+<b>#<seed>.<i>``; where no operation applies to the pair, it is an augmentation
+variant as usual.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from matfarm.materials.crossover import cross
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.mutate import AUG, mutate
 from matfarm.materials.transpile import to_named
@@ -57,11 +62,14 @@ class LibrarySampler:
 
     name = "library"
 
-    def __init__(self, index: LibraryIndex, top: int = 5) -> None:
+    def __init__(self, index: LibraryIndex, top: int = 5, cross_every: int = 3) -> None:
         if not index.entries:
             raise ValueError("the library index is empty")
+        if cross_every < 0:
+            raise ValueError("cross_every must be 0 (no crosses) or more")
         self.index = index
         self.top = max(1, min(top, len(index.entries)))
+        self.cross_every = cross_every
 
     def candidate(self, i: int, seed: int) -> Candidate:
         """Candidate ``i`` (deterministic in ``seed`` and ``i``)."""
@@ -69,10 +77,28 @@ class LibrarySampler:
         if i < self.top:
             entry = best[i]
             return Candidate(index=i, source=entry.source, origin=f"library:{entry.label}")
-        entry = best[(i - self.top) % self.top]
-        m = mutate(entry.graph, np.random.default_rng([seed, i]), AUG, keep=entry.fitted)
+        j = i - self.top
+        entry = best[j % self.top]
+        rng = np.random.default_rng([seed, i])
+        if self.cross_every and self.top > 1 and j % self.cross_every == self.cross_every - 1:
+            made = self._cross(entry, best, rng, seed, i)
+            if made is not None:
+                return made
+        m = mutate(entry.graph, rng, AUG, keep=entry.fitted)
         return Candidate(index=i, source=to_named(m.graph),
                          origin=f"aug:{entry.label}#{seed}.{i}")
+
+    @staticmethod
+    def _cross(entry: IndexEntry, best: tuple[IndexEntry, ...], rng: np.random.Generator,
+               seed: int, i: int) -> Candidate | None:
+        """``entry`` recombined with another of the best (None: no operation applies)."""
+        others = [e for e in best if e.key != entry.key]
+        partner = others[int(rng.integers(len(others)))]
+        made = cross(entry.graph, partner.graph, rng)
+        if made is None:
+            return None
+        return Candidate(index=i, source=to_named(made.graph),
+                         origin=f"cross:{entry.label}+{partner.key}#{seed}.{i}")
 
     async def stream(self, request: SampleRequest) -> AsyncIterator[Candidate]:
         """Candidates 0..n-1; each variant is computed when asked for."""

@@ -70,6 +70,9 @@ def add_parser(sub: Any, name: str) -> None:
                         "least one); MCMC uses several with --mcmc-batch/--mcmc-chains > 1")
     p.add_argument("--library-top", type=int, default=5,
                    help="library sampler: nearest materials to vary")
+    p.add_argument("--library-cross", type=int, default=3, metavar="EVERY",
+                   help="library sampler: every EVERY-th variant recombines two of the nearest "
+                        "materials (0: none)")
     p.add_argument("--no-colour-fit", dest="colour_fit", action="store_false",
                    help="library sampler: try the nearest materials in their own colours "
                         "(default: fitted to the photo's colours first)")
@@ -196,7 +199,7 @@ def run(args: argparse.Namespace) -> int:
                        mcmc_chains=args.mcmc_chains, mcmc_batch=args.mcmc_batch,
                        p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
                        preset=args.preset, seed=args.seed, library_top=args.library_top,
-                       colour_fit=args.colour_fit,
+                       colour_fit=args.colour_fit, library_cross=args.library_cross,
                        model=args.model, adapter=args.adapter, prompt=args.prompt,
                        sampling=args.sampling, temperature=args.temperature,
                        top_k=args.top_k, top_p=args.top_p,
