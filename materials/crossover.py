@@ -48,14 +48,7 @@ class Cross:
 
 def _upstream(graph: MaterialGraph, links: list[GraphLink]) -> set[str]:
     """Names of the nodes that feed ``links`` (their sources and everything above)."""
-    seen: set[str] = set()
-    todo = [lk.from_node for lk in links]
-    while todo:
-        name = todo.pop()
-        if name not in seen:
-            seen.add(name)
-            todo += [lk.from_node for lk in graph.links_into(name)]
-    return seen
+    return graph.upstream([lk.from_node for lk in links])
 
 
 def prune(graph: MaterialGraph) -> MaterialGraph:

@@ -90,6 +90,17 @@ class MaterialGraph(msgspec.Struct, frozen=True):
         """Links that end at node ``name``."""
         return [lk for lk in self.links if lk.to_node == name]
 
+    def upstream(self, names: list[str]) -> set[str]:
+        """``names`` and every node that feeds them, directly or through others."""
+        seen: set[str] = set()
+        todo = list(names)
+        while todo:
+            name = todo.pop()
+            if name not in seen:
+                seen.add(name)
+                todo += [lk.from_node for lk in self.links_into(name)]
+        return seen
+
     def output_node(self) -> GraphNode | None:
         """The material output the graph renders through."""
         outs = [n for n in self.nodes if n.type == "ShaderNodeOutputMaterial"]

@@ -88,14 +88,7 @@ def _colour_typed(layout: compat.NodeLayout | None, socket: str) -> bool:
 
 def _reachable(graph: MaterialGraph) -> set[str]:
     out = graph.output_node()
-    seen: set[str] = set()
-    todo = [out.name] if out is not None else []
-    while todo:
-        name = todo.pop()
-        if name not in seen:
-            seen.add(name)
-            todo += [lk.from_node for lk in graph.links_into(name)]
-    return seen
+    return graph.upstream([out.name]) if out is not None else set()
 
 
 def colour_sources(graph: MaterialGraph) -> dict[str, set[str] | None]:
