@@ -94,6 +94,40 @@ def _numeric(rng: np.random.Generator, value: float, lo: float, hi: float,
     return float(min(max(rng.uniform(value - w, value + w), lo), hi))
 
 
+def _end(value: float, lo: float, hi: float, mode: MutationMode, sign: int) -> float:
+    """The end of ``value``'s reach under ``mode`` on the ``sign`` side, in its range."""
+    w = max(abs(value) * mode.ratio, mode.min_amount)
+    return float(min(max(value + sign * w, lo), hi))
+
+
+ENDS = ("low", "high")
+_END_TYPES = ("float", "int", "vector")
+
+
+def at_end(graph: MaterialGraph, end: str, mode: MutationMode = AUG) -> MaterialGraph:
+    """``graph`` with every mutable number (floats, integers, vectors element-wise) at the
+    ``low`` or ``high`` end of what ``mode`` can draw for it: ``value -+ max(|value| *
+    ratio, min_amount)``, within its range, integers rounded. Colours, enums, booleans and
+    curve points are kept. The library is checked valid at both ends
+    (``materials/data/verify_library.py``)."""
+    if end not in ENDS:
+        raise ValueError(f"end must be one of {ENDS}, got {end!r}")
+    sign = -1 if end == "low" else 1
+    values: dict[str, Any] = {}
+    for p in mutable(graph):
+        if p.type not in _END_TYPES:
+            continue
+        lo, hi = p.range if p.range is not None else (-math.inf, math.inf)
+        if p.type == "vector":
+            values[p.id] = [_end(float(v), lo, hi, mode, sign) for v in p.value]
+        elif p.type == "int":
+            x = _end(float(p.value), lo, hi, mode, sign)
+            values[p.id] = int(min(max(math.floor(x + 0.5), lo), hi))
+        else:
+            values[p.id] = _end(float(p.value), lo, hi, mode, sign)
+    return apply(graph, values)
+
+
 def _color(rng: np.random.Generator, value: list[float], mode: MutationMode) -> list[float]:
     h, s, v = colorsys.rgb_to_hsv(*(min(max(c, 0.0), 1.0) for c in value[:3]))
     cr = mode.color_ratio

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The shipped library: enough materials and families, each valid under the default preset.
+"""The shipped library: enough materials and families, each valid under the default preset,
+also with its parameters at the ends of their ranges.
 
 Rendering all of them at the default preset takes 15-20 minutes here, so validity is recorded
 per material by ``materials/data/verify_library.py`` (keyed by what it depends on) and checked
@@ -14,6 +15,8 @@ import pytest
 
 from matfarm.materials.data import verify_library
 from matfarm.materials.library import entries, families
+from matfarm.materials.mutate import ENDS, at_end
+from matfarm.materials.transpile import to_named
 from tests.conftest import FULL, request
 
 pytestmark = pytest.mark.blender
@@ -49,6 +52,22 @@ def test_every_material_is_recorded_valid_at_the_default_preset():
     assert set(records) == {e.key for e in ENTRIES}, "records of materials that are gone"
 
 
+def test_every_material_is_recorded_valid_at_its_range_ends():
+    """Every material also with all its numbers at the low and at the high end of what
+    augmentation may draw for them (``materials.mutate.at_end``), recorded by
+    ``verify_library.py --ends``."""
+    records = verify_library.load()["materials"]
+    missing = [e.key for e in ENTRIES
+               if records.get(e.key, {}).get("ends", {}).get("depends")
+               != verify_library.ends_depend()]
+    assert not missing, (f"{len(missing)} library materials have no current range-ends "
+                         "record: `.venv/bin/python materials/data/verify_library.py --write "
+                         f"--ends --only {' '.join(missing)}`")
+    invalid = {(e.key, end): records[e.key]["ends"][end]["error"] for e in ENTRIES
+               for end in ENDS if not records[e.key]["ends"][end]["valid"]}
+    assert not invalid, invalid
+
+
 @pytest.mark.parametrize("entry", SAMPLE, ids=[e.key for e in SAMPLE])
 def test_library_material_is_valid(supervisor, entry):
     """A rotating sample (another twelfth or so of the library each day; all of it over
@@ -58,4 +77,16 @@ def test_library_material_is_valid(supervisor, entry):
     assert res.valid, f"{entry.key}: {res.error_kind}: {res.reason}"
     assert res.dialect == "5.0" and res.compat == ()
     recorded = verify_library.load()["materials"][entry.key]["jpeg_bytes"]
+    assert abs(len(res.jpeg) - recorded) <= 0.02 * recorded, (len(res.jpeg), recorded)
+
+
+@pytest.mark.parametrize("entry", SAMPLE, ids=[e.key for e in SAMPLE])
+def test_library_material_is_valid_at_a_range_end(supervisor, entry):
+    """The rotating sample again, each at one end of its ranges (low or high, turning with
+    the material and the day): valid, and the JPEG the size recorded."""
+    end = ENDS[(ENTRIES.index(entry) // ROTATION + date.today().toordinal()) % 2]
+    described = supervisor.render(request(entry.source, FULL, render=False, describe=True))
+    res = supervisor.render(request(to_named(at_end(described.graph, end)), FULL))
+    assert res.valid, f"{entry.key} at the {end} end: {res.error_kind}: {res.reason}"
+    recorded = verify_library.load()["materials"][entry.key]["ends"][end]["jpeg_bytes"]
     assert abs(len(res.jpeg) - recorded) <= 0.02 * recorded, (len(res.jpeg), recorded)

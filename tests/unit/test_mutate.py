@@ -229,3 +229,23 @@ def test_token_budget_resets_parameters_until_the_program_fits():
     assert fits(m.graph)
     with pytest.raises(MutationError):
         mutate(g, np.random.default_rng(3), AUG, fits=lambda graph: False)
+
+
+def test_at_end_moves_every_number_to_the_end_of_its_reach():
+    from matfarm.materials.mutate import at_end
+
+    g = _graph(noise_scale=5.0)
+    space = _space(g)
+    low, high = _space(at_end(g, "low")), _space(at_end(g, "high"))
+    assert low["Noise Texture:inputs/Scale"].value == pytest.approx(5.0 - 1.25)
+    assert high["Noise Texture:inputs/Scale"].value == pytest.approx(5.0 + 1.25)
+    # min_amount where 25 % is smaller, and the range clips (Metallic is a factor in [0, 1])
+    assert high["Noise Texture:inputs/Distortion"].value == pytest.approx(0.05)
+    assert low["Noise Texture:inputs/Distortion"].value == pytest.approx(-0.05)
+    assert high["Principled BSDF:inputs/Metallic"].value == pytest.approx(0.05)
+    assert low["Principled BSDF:inputs/Metallic"].value == 0.0
+    for pid, p in space.items():
+        if p.type in ("color", "enum", "bool") or not p.mutable:
+            assert low[pid].value == p.value and high[pid].value == p.value, pid
+    with pytest.raises(ValueError):
+        at_end(g, "middle")
