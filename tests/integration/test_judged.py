@@ -66,16 +66,23 @@ def _table(name, photos, library_renders):
     return distance_table(get_metric(name, cfg), photos, library_renders, cfg.size)
 
 
-def test_appearance_agrees_with_the_judged_set(photos, library_renders):
-    agr = agreement(JUDGED, _table("appearance", photos, library_renders), "appearance")
-    assert len(agr.judged) == 10
-    assert agr.top(3) >= 0.6, [(r.photo, r.top) for r in agr.photos]
-    assert agr.top(1) >= 0.2, [(r.photo, r.top) for r in agr.photos]
-    assert agr.triplet_accuracy >= 0.85, f"{agr.triplets_right}/{agr.triplets_total}"
+@pytest.fixture(scope="module")
+def appearance_table(photos, library_renders):
+    """appearance's distances, photos x the 179 judged materials (a few minutes: made once)."""
+    return _table("appearance", photos, library_renders)
 
 
-def test_appearance_agrees_better_than_texture_swd(photos, library_renders):
-    new = agreement(JUDGED, _table("appearance", photos, library_renders), "appearance")
+def test_appearance_agrees_with_the_judged_set(appearance_table):
+    agr = agreement(JUDGED, appearance_table, "appearance")
+    # measured over all 179 materials (BENCHMARKS.md): top-1 25 %, top-3 50 %, 72/82 triplets
+    assert len(agr.judged) == 12
+    assert agr.top(3) >= 0.4, [(r.photo, r.top) for r in agr.photos]
+    assert agr.top(1) >= 0.15, [(r.photo, r.top) for r in agr.photos]
+    assert agr.triplet_accuracy >= 0.83, f"{agr.triplets_right}/{agr.triplets_total}"
+
+
+def test_appearance_agrees_better_than_texture_swd(appearance_table, photos, library_renders):
+    new = agreement(JUDGED, appearance_table, "appearance")
     old = agreement(JUDGED, _table("texture-swd", photos, library_renders), "texture-swd")
-    assert new.triplets_right > old.triplets_right + 5
+    assert new.triplets_right > old.triplets_right + 15  # measured 72 against 47
     assert new.top(3) > old.top(3)

@@ -18,6 +18,8 @@ def shader_material(material: bpy.types.Material):
     fine_crackle = nodes.new('ShaderNodeTexVoronoi')
     lines = nodes.new('ShaderNodeMapRange')
     fine_lines = nodes.new('ShaderNodeMapRange')
+    widen = nodes.new('ShaderNodeMath')
+    fine_widen = nodes.new('ShaderNodeMath')
     crack = nodes.new('ShaderNodeMath')
     pool = nodes.new('ShaderNodeTexNoise')
     glaze_ramp = nodes.new('ShaderNodeValToRGB')
@@ -28,6 +30,8 @@ def shader_material(material: bpy.types.Material):
     crackle.feature = 'DISTANCE_TO_EDGE'
     fine_crackle.feature = 'DISTANCE_TO_EDGE'
     crack.operation = 'MAXIMUM'
+    widen.operation = 'MULTIPLY'
+    fine_widen.operation = 'MULTIPLY'
     crack_mix.data_type = 'RGBA'
 
     links.new(coords.outputs['Object'], warp.inputs['Vector'])
@@ -35,8 +39,12 @@ def shader_material(material: bpy.types.Material):
     links.new(warp.outputs['Color'], warp_mix.inputs['B'])
     links.new(warp_mix.outputs['Result'], crackle.inputs['Vector'])
     links.new(warp_mix.outputs['Result'], fine_crackle.inputs['Vector'])
-    links.new(crackle.outputs['Distance'], lines.inputs['Value'])
-    links.new(fine_crackle.outputs['Distance'], fine_lines.inputs['Value'])
+    # distances x 10 before the line thresholds: a threshold of 0.12 keeps its lines when
+    # augmentation moves it by its smallest step (0.05); 0.012 did not
+    links.new(crackle.outputs['Distance'], widen.inputs['Value'])
+    links.new(widen.outputs['Value'], lines.inputs['Value'])
+    links.new(fine_crackle.outputs['Distance'], fine_widen.inputs['Value'])
+    links.new(fine_widen.outputs['Value'], fine_lines.inputs['Value'])
     links.new(lines.outputs['Result'], crack.inputs['Value'])
     links.new(fine_lines.outputs['Result'], crack.inputs['Value_001'])
     links.new(coords.outputs['Object'], pool.inputs['Vector'])
@@ -53,9 +61,11 @@ def shader_material(material: bpy.types.Material):
     warp_mix.inputs['Factor'].default_value = 0.03
     crackle.inputs['Scale'].default_value = 9.0
     fine_crackle.inputs['Scale'].default_value = 22.0
-    lines.inputs['From Min'].default_value = 0.012
+    widen.inputs['Value_001'].default_value = 10.0
+    fine_widen.inputs['Value_001'].default_value = 10.0
+    lines.inputs['From Min'].default_value = 0.12
     lines.inputs['From Max'].default_value = 0.0
-    fine_lines.inputs['From Min'].default_value = 0.02
+    fine_lines.inputs['From Min'].default_value = 0.2
     fine_lines.inputs['From Max'].default_value = 0.0
     fine_lines.inputs['To Max'].default_value = 0.5
     pool.inputs['Scale'].default_value = 2.5
