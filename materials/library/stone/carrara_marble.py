@@ -21,11 +21,15 @@ def shader_material(material: bpy.types.Material):
     fine_ramp = nodes.new('ShaderNodeValToRGB')
     vein_max = nodes.new('ShaderNodeMath')
     vein_mix = nodes.new('ShaderNodeMix')
+    grain = nodes.new('ShaderNodeTexNoise')
+    grain_ramp = nodes.new('ShaderNodeValToRGB')
+    grain_mix = nodes.new('ShaderNodeMix')
     rough = nodes.new('ShaderNodeMapRange')
     bump = nodes.new('ShaderNodeBump')
 
     vein_max.operation = 'MAXIMUM'
     vein_mix.data_type = 'RGBA'
+    grain_mix.data_type = 'RGBA'
 
     links.new(coords.outputs['Object'], mapping.inputs['Vector'])
     links.new(mapping.outputs['Vector'], clouds.inputs['Vector'])
@@ -38,7 +42,13 @@ def shader_material(material: bpy.types.Material):
     links.new(fine_ramp.outputs['Color'], vein_max.inputs['Value_001'])
     links.new(vein_max.outputs['Value'], vein_mix.inputs['Factor'])
     links.new(cloud_ramp.outputs['Color'], vein_mix.inputs['A'])
-    links.new(vein_mix.outputs['Result'], bsdf.inputs['Base Color'])
+    # the fine sugary grain of the stone (also what keeps the render textured when
+    # augmentation smooths the veins at the low end of their ranges)
+    links.new(mapping.outputs['Vector'], grain.inputs['Vector'])
+    links.new(vein_mix.outputs['Result'], grain_mix.inputs['A'])
+    links.new(grain.outputs['Fac'], grain_ramp.inputs['Fac'])
+    links.new(grain_ramp.outputs['Color'], grain_mix.inputs['B'])
+    links.new(grain_mix.outputs['Result'], bsdf.inputs['Base Color'])
     links.new(vein_max.outputs['Value'], rough.inputs['Value'])
     links.new(rough.outputs['Result'], bsdf.inputs['Roughness'])
     links.new(vein_max.outputs['Value'], bump.inputs['Height'])
@@ -76,6 +86,13 @@ def shader_material(material: bpy.types.Material):
     stop = fine_ramp.color_ramp.elements.new(0.5)
     stop.color = [0.45, 0.45, 0.45, 1.0]
     vein_mix.inputs['B'].default_value = [0.25, 0.26, 0.28, 1.0]
+    grain.inputs['Scale'].default_value = 90.0
+    grain.inputs['Detail'].default_value = 2.0
+    grain_ramp.color_ramp.elements[0].position = 0.35
+    grain_ramp.color_ramp.elements[0].color = [0.5, 0.5, 0.51, 1.0]
+    grain_ramp.color_ramp.elements[1].position = 0.65
+    grain_ramp.color_ramp.elements[1].color = [0.95, 0.95, 0.94, 1.0]
+    grain_mix.inputs['Factor'].default_value = 0.2
     rough.inputs['To Min'].default_value = 0.15
     rough.inputs['To Max'].default_value = 0.25
     bsdf.inputs['Subsurface Weight'].default_value = 0.15

@@ -35,10 +35,12 @@ def shader_material(material: bpy.types.Material):
     links.new(bump.outputs['Normal'], bsdf.inputs['Normal'])
     links.new(bsdf.outputs['BSDF'], output.inputs['Surface'])
 
-    tiles.inputs['Scale'].default_value = 1.0
-    tiles.inputs['Brick Width'].default_value = 0.15
-    tiles.inputs['Row Height'].default_value = 0.15
-    tiles.inputs['Mortar Size'].default_value = 0.003
+    # the pattern in 25x coordinates (the same tiles): a mortar of 0.075 keeps its lines when
+    # augmentation takes its smallest step (0.05) off it; 0.003 did not
+    tiles.inputs['Scale'].default_value = 25.0
+    tiles.inputs['Brick Width'].default_value = 3.75
+    tiles.inputs['Row Height'].default_value = 3.75
+    tiles.inputs['Mortar Size'].default_value = 0.075
     tiles.inputs['Mortar Smooth'].default_value = 0.3
     tiles.inputs['Bias'].default_value = 0.0
     tiles.inputs['Color1'].default_value = [1.0, 1.0, 1.0, 1.0]

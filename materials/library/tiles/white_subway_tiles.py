@@ -43,10 +43,12 @@ def shader_material(material: bpy.types.Material):
     links.new(bump.outputs['Normal'], bsdf.inputs['Normal'])
     links.new(bsdf.outputs['BSDF'], output.inputs['Surface'])
 
-    tiles.inputs['Scale'].default_value = 1.0
-    tiles.inputs['Brick Width'].default_value = 0.153
-    tiles.inputs['Row Height'].default_value = 0.078
-    tiles.inputs['Mortar Size'].default_value = 0.004
+    # the pattern in 25x coordinates (the same tiles): a mortar of 0.1 keeps its lines when
+    # augmentation takes its smallest step (0.05) off it; 0.004 did not
+    tiles.inputs['Scale'].default_value = 25.0
+    tiles.inputs['Brick Width'].default_value = 3.825
+    tiles.inputs['Row Height'].default_value = 1.95
+    tiles.inputs['Mortar Size'].default_value = 0.1
     tiles.inputs['Mortar Smooth'].default_value = 0.6
     tiles.inputs['Bias'].default_value = -0.4
     tiles.inputs['Color2'].default_value = [0.74, 0.74, 0.71, 1.0]
