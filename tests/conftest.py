@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import os
 import re
 import uuid
@@ -43,6 +44,19 @@ FULL = RenderSettings()
 def request(source: str, settings: RenderSettings = FAST, **kw) -> RenderRequest:
     """A render request for ``source``."""
     return RenderRequest(request_id=uuid.uuid4().hex, source=source, settings=settings, **kw)
+
+
+def render_all(pool, requests: dict) -> dict:
+    """Submit every ``tag: request`` to a render pool at once; ``tag: result``."""
+    async def go() -> dict:
+        for tag, req in requests.items():
+            pool.submit(tag, req)
+        out = {}
+        for _ in requests:
+            tag, res = await pool.next()
+            out[tag] = res
+        return out
+    return asyncio.run(go())
 
 
 @pytest.fixture(scope="session")

@@ -20,6 +20,7 @@ from matfarm.materials.recolour import colour_params
 from matfarm.workers.protocol import RenderRequest
 from matfarm.workers.supervisor import WorkerSettings
 from tests.builders import flat_principled_program
+from tests.conftest import render_all
 
 pytestmark = [pytest.mark.blender]
 SHAPES = {  # library key -> the target colour (sRGB) it is fitted to
@@ -61,18 +62,12 @@ def graphs(pool):
     sources = {e.key: e.path.read_text() for e in entries() if e.key in SHAPES}
     sources["flat"] = flat_principled_program((0.6, 0.1, 0.1, 1.0), 0.5)
 
-    async def describe():
-        for key, src in sources.items():
-            pool.submit(key, RenderRequest(request_id=uuid.uuid4().hex, source=src,
-                                           settings=FIT_SETTINGS, render=False,
-                                           describe=True))
-        out = {}
-        for _ in sources:
-            key, res = await pool.next()
-            assert res.graph is not None, (key, res.reason)
-            out[key] = res.graph
-        return out
-    return asyncio.run(describe())
+    described = render_all(pool, {key: RenderRequest(
+        request_id=uuid.uuid4().hex, source=src, settings=FIT_SETTINGS, render=False,
+        describe=True) for key, src in sources.items()})
+    for key, res in described.items():
+        assert res.graph is not None, (key, res.reason)
+    return {key: res.graph for key, res in described.items()}
 
 
 def test_every_shape_has_colour_parameters(graphs):

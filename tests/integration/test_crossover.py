@@ -4,7 +4,6 @@ dialects (the ``named`` program and its ``vlmaterial`` 3.3 transpilation render 
 
 from __future__ import annotations
 
-import asyncio
 import uuid
 
 import numpy as np
@@ -17,6 +16,7 @@ from matfarm.materials.transpile import to_named, write_program
 from matfarm.workers.protocol import RenderRequest
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
+from tests.conftest import render_all
 from tests.oracle.fidelity import compare
 from tests.oracle.test_fidelity import CORR_MIN, MAE_MAX
 
@@ -29,18 +29,6 @@ PAIRS = [  # (a, b): together they reach all three operations (checked below)
 ]
 SETTINGS = RenderSettings()  # the default preset: the validity rule as jobs apply it
 CHECK = RenderSettings(samples=4, resolution=256)
-
-
-def _run(pool, requests):
-    async def go():
-        for tag, req in requests.items():
-            pool.submit(tag, req)
-        out = {}
-        for _ in requests:
-            tag, res = await pool.next()
-            out[tag] = res
-        return out
-    return asyncio.run(go())
 
 
 def _req(source, settings, **kw):
@@ -58,7 +46,7 @@ def pool():
 def crosses(pool):
     keys = {k for pair in PAIRS for k in pair}
     sources = {e.key: e.path.read_text() for e in entries() if e.key in keys}
-    described = _run(pool, {k: _req(s, CHECK, render=False, describe=True)
+    described = render_all(pool, {k: _req(s, CHECK, render=False, describe=True)
                             for k, s in sources.items()})
     graphs = {k: r.graph for k, r in described.items()}
     out = {}
@@ -76,7 +64,7 @@ def test_crosses_cover_every_operation_and_differ_from_their_parents(crosses):
 
 
 def test_crosses_are_valid_under_the_default_preset(pool, crosses):
-    got = _run(pool, {tag: _req(to_named(c.graph), SETTINGS) for tag, c in crosses.items()})
+    got = render_all(pool, {tag: _req(to_named(c.graph), SETTINGS) for tag, c in crosses.items()})
     for tag, res in got.items():
         assert res.valid, (tag, crosses[tag].operation, res.error_kind, res.reason)
 
@@ -86,7 +74,7 @@ def test_crosses_transpile_to_the_33_dialect_and_render_alike(pool, crosses):
     named = {(tag, "named"): _req(to_named(c.graph), CHECK) for tag, c in picked.items()}
     old = {(tag, "vlmaterial"): _req(write_program(c.graph, "vlmaterial")[0], CHECK)
            for tag, c in picked.items()}
-    got = _run(pool, {**named, **old})
+    got = render_all(pool, {**named, **old})
     for tag in picked:
         a, b = got[(tag, "named")], got[(tag, "vlmaterial")]
         assert a.jpeg and b.jpeg, (tag, a.reason, b.reason)
