@@ -2,7 +2,7 @@
 """A tiny LLaVA-NeXT built and trained here, for testing the model samplers without downloads.
 
 :func:`build_base` writes a randomly initialised LLaVA-NeXT (a 2-layer LLaMA, a 2-layer CLIP
-tower at 56 px, a byte-level BPE tokenizer trained on the shipped library that adds BOS by
+tower at 56 px, a byte-level BPE tokenizer trained on the responses below that adds BOS by
 default as LLaMA 3's does, a LLaMA-3-style chat template that writes BOS too) as a transformers
 folder. :func:`train_checkpoint` then teaches it, through a
 peft LoRA (r=8, alpha=32, every linear layer of the language model) and a trainable
@@ -58,12 +58,12 @@ def _tokenizer():
     from tokenizers import Tokenizer, decoders, models, pre_tokenizers, processors, trainers
     from transformers import PreTrainedTokenizerFast
 
-    root = Path(__file__).resolve().parents[1] / "materials" / "library"
     tok = Tokenizer(models.BPE())
     tok.pre_tokenizer = pre_tokenizers.ByteLevel(add_prefix_space=False)
     tok.decoder = decoders.ByteLevel()
-    texts = [p.read_text(encoding="utf-8") for p in sorted(root.rglob("*.py"))]
-    texts += [r for r, _ in RESPONSES]
+    # A fixed corpus (not the shipped library, which grows): the same tokenizer, so the same
+    # seeded samples, whatever materials are added.
+    texts = [r for r, _ in RESPONSES] * 4
     tok.train_from_iterator(texts, trainers.BpeTrainer(
         vocab_size=2000, special_tokens=SPECIALS,
         initial_alphabet=pre_tokenizers.ByteLevel.alphabet()))

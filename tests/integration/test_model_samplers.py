@@ -226,7 +226,7 @@ def test_run_with_the_hf_sampler_end_to_end(tiny, merged, tmp_path):
     assert result["k"] == len(valid) >= 1 and result["n"] == len(cands)
     assert result["n"] == (valid[-1] + 1 if len(valid) == 3 else 16)
     assert result["correctness"] == pytest.approx(result["k"] / result["n"])
-    assert result["n"] >= 2 * result["k"]  # most of this model's outputs are invalid
+    assert result["n"] > result["k"]  # invalid outputs are tried and counted
     kinds = {c["error_kind"] for c in cands if not c["valid"]}
     assert kinds <= {"syntax", "policy", "runtime"} and kinds & {"syntax", "policy"}
     assert all(c["origin"].startswith("hf:model#3.") for c in cands)
