@@ -46,7 +46,7 @@ from matfarm.jobs.models import JobSpec
 from matfarm.jobs.store import RENDER_BUCKETS, STATES, TERMINAL, JobRecord, JobStore
 
 STATIC = Path(__file__).parent / "static"
-CANDIDATE_FILE = re.compile(r"^candidates/cand_\d{3}(\.jpg|\.py|_response\.txt)$")
+CANDIDATE_FILE = re.compile(r"^candidates/cand_\d{3}(\.jpg|\.py|\.blend|_response\.txt)$")
 MAX_SPEC_BYTES = 16384
 
 

@@ -59,6 +59,10 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     library_cross: int = 3
     """Library sampler: every this-many-th variant recombines two of the nearest materials
     (``materials.crossover``; 0: augmentation variants only)."""
+    export_top: int = 0
+    """Also export the next best valid candidates after the selected one (lowest loss
+    first), up to this many, as ``candidates/cand_NNN.blend`` (the Blender extension
+    imports them as alternatives)."""
 
     def check(self) -> JobSpec:
         """Raise InputError for values out of bounds; returns self."""
@@ -72,7 +76,8 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
                  (0.0 <= self.p_acc <= 1.0, "p_acc must be in [0, 1]"),
                  (self.preset in PRESETS, f"preset must be one of {sorted(PRESETS)}"),
                  (1 <= self.library_top <= 100, "library_top must be 1..100"),
-                 (0 <= self.library_cross <= 100, "library_cross must be 0..100")]
+                 (0 <= self.library_cross <= 100, "library_cross must be 0..100"),
+                 (0 <= self.export_top <= 10, "export_top must be 0..10")]
         for ok, message in rules:
             if not ok:
                 raise InputError(message)

@@ -205,6 +205,8 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
         best = await _write_best(out, chosen, refinement, farm.pool, settings)
         timings["export"] = time.monotonic() - t0
     _write_candidates(out, sampling)
+    if spec.export_top and sampling.selected is not None:
+        await _export_top(out, sampling, spec.export_top, farm.pool, settings)
     timings["total"] = time.monotonic() - t_start
     result = JobResult(input=str(image), spec=spec, metric=scorer.name,
                        render_settings=settings.to_dict(), n=sampling.n, k=sampling.k,
@@ -242,6 +244,27 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
     return Best(loss=loss, origin=origin, selected_loss=selected,
                 improvement=(1.0 - loss / selected) if selected else 0.0,
                 vlmaterial_approximations=notes)
+
+
+async def _export_top(out: Path, sampling: Sampling, count: int, pool: RenderPool,
+                      settings: RenderSettings) -> None:
+    """``candidates/cand_NNN.blend`` for the ``count`` best valid candidates after the
+    selected one (lowest loss first), each material marked as an asset like ``best.blend``."""
+    ranked = sorted((t for t in sampling.tried if t.record.valid and t.record.loss is not None
+                     and t.record.index != sampling.tried[sampling.selected].record.index),
+                    key=lambda t: (t.record.loss, t.record.index))[:count]
+    for t in ranked:
+        asset = AssetInfo(name=f"matfarm candidate {t.record.index}",
+                          description=f"matfarm {__version__}: candidate:{t.record.index}"
+                          f" ({t.record.origin}), loss {t.record.loss:.6g}",
+                          tags=("matfarm",))
+        pool.submit(("export", t.record.index), RenderRequest(
+            request_id=uuid.uuid4().hex, source=to_named(t.result.graph),
+            name=asset.name, settings=settings, export_blend=True, asset=asset))
+    for _ in ranked:
+        (_, index), res = await pool.next()
+        if res.blend:
+            (out / "candidates" / f"cand_{index:03d}.blend").write_bytes(res.blend)
 
 
 def _write_candidate(folder: Path, t: Tried) -> None:

@@ -73,6 +73,9 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--library-cross", type=int, default=3, metavar="EVERY",
                    help="library sampler: every EVERY-th variant recombines two of the nearest "
                         "materials (0: none)")
+    p.add_argument("--export-top", type=int, default=0, metavar="M",
+                   help="also write the M next best valid candidates as "
+                        "candidates/cand_NNN.blend (0..10; default 0)")
     p.add_argument("--no-colour-fit", dest="colour_fit", action="store_false",
                    help="library sampler: try the nearest materials in their own colours "
                         "(default: fitted to the photo's colours first)")
@@ -200,7 +203,7 @@ def run(args: argparse.Namespace) -> int:
                        p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
                        preset=args.preset, seed=args.seed, library_top=args.library_top,
                        colour_fit=args.colour_fit, library_cross=args.library_cross,
-                       model=args.model, adapter=args.adapter, prompt=args.prompt,
+                       export_top=args.export_top, model=args.model, adapter=args.adapter, prompt=args.prompt,
                        sampling=args.sampling, temperature=args.temperature,
                        top_k=args.top_k, top_p=args.top_p,
                        max_tokens=args.max_tokens).check()
