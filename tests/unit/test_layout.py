@@ -108,6 +108,6 @@ def test_no_print_in_package_code():
                     reason="ruff is not installed")
 def test_ruff_is_clean():
     ruff = shutil.which("ruff") or str(ROOT / ".venv/bin/ruff")
-    out = subprocess.run([ruff, "check", *PACKAGES, "bench", "tests", "blender_extension"], cwd=ROOT,
-                         capture_output=True, text=True)
+    out = subprocess.run([ruff, "check", *PACKAGES, "bench", "tests", "blender_extension"],
+                         cwd=ROOT, capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
