@@ -203,7 +203,8 @@ def run(args: argparse.Namespace) -> int:
                        p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
                        preset=args.preset, seed=args.seed, library_top=args.library_top,
                        colour_fit=args.colour_fit, library_cross=args.library_cross,
-                       export_top=args.export_top, model=args.model, adapter=args.adapter, prompt=args.prompt,
+                       export_top=args.export_top, model=args.model, adapter=args.adapter,
+                       prompt=args.prompt,
                        sampling=args.sampling, temperature=args.temperature,
                        top_k=args.top_k, top_p=args.top_p,
                        max_tokens=args.max_tokens).check()
