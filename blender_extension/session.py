@@ -21,6 +21,10 @@ from .client import Client, ServerError
 
 POLL_S = 1.0
 TERMINAL = ("done", "failed", "cancelled")
+STAGES = {"library": "ranking the library", "colour_fit": "fitting colours",
+          "sampler": "starting the sampler", "sampling": "sampling", "mcmc": "refining (MCMC)",
+          "export": "exporting"}
+"""The server's progress stages (docs/api.md, Events) as the panel words them."""
 
 
 @dataclass(frozen=True)
@@ -52,10 +56,14 @@ class Status:
         """One line for the panel."""
         if self.phase == "submitting":
             return "submitting..."
-        if self.phase in ("failed", "cancelled"):
-            return self.phase
-        text = f"{self.stage or self.state}: {self.valid} valid of {self.tried} tried"
-        if self.mcmc_total:
+        if self.phase in ("failed", "cancelled", "ready"):
+            return {"ready": "done"}.get(self.phase, self.phase)
+        if self.state == "queued":
+            return "queued on the server"
+        text = STAGES.get(self.stage, self.stage or self.state)
+        if self.tried:
+            text += f": {self.valid} valid of {self.tried} tried"
+        if self.mcmc_total and self.stage == "mcmc":
             text += f", MCMC {self.mcmc_done}/{self.mcmc_total}"
         if self.best_loss is not None:
             text += f", best loss {self.best_loss:.4g}"

@@ -39,7 +39,10 @@ def test_the_session_downloads_the_best_and_the_asked_alternatives():
         session.cleanup()
     status = Status(phase="running", stage="mcmc", tried=5, valid=2, mcmc_done=3,
                     mcmc_total=10, best_loss=0.51234)
-    assert status.line() == "mcmc: 2 valid of 5 tried, MCMC 3/10, best loss 0.5123"
+    assert status.line() == "refining (MCMC): 2 valid of 5 tried, MCMC 3/10, best loss 0.5123"
+    assert Status(phase="running", state="queued").line() == "queued on the server"
+    assert Status(phase="running", state="running", stage="colour_fit").line() == \
+        "fitting colours"
     assert not status.finished and Status(phase="ready").finished
 
 
