@@ -96,6 +96,25 @@ def job_step(ext: object, step: dict, photo: str) -> dict:
     return out
 
 
+def broken_import(ext: object, job_id: str, tmp: Path) -> dict:
+    """Import a job whose alternative's file is damaged: all or nothing."""
+    prefs = bpy.context.preferences.addons[MODULE].preferences
+    client = ext.client.Client(prefs.server_url, prefs.token)
+    job = client.job(job_id)
+    files = {"best.blend": tmp / "best.blend", "candidates/cand_001.blend": tmp / "bad.blend"}
+    files["best.blend"].write_bytes(client.artifact(job_id, "best.blend"))
+    files["candidates/cand_001.blend"].write_bytes(b"BLENDER-v500 but not really")
+    before = {c: len(getattr(bpy.data, c)) for c in ("materials", "node_groups", "images")}
+    try:
+        ext.importer.import_job(files, job, prefs.server_url,
+                                ext.importer.ImportOptions(name="broken"))
+        error = None
+    except (OSError, RuntimeError, ValueError) as err:
+        error = str(err)
+    after = {c: len(getattr(bpy.data, c)) for c in before}
+    return {"error": error, "before": before, "after": after}
+
+
 def main() -> None:
     scenario = json.loads(Path(sys.argv[1]).read_text())
     ext = install(scenario["zip"])
@@ -104,6 +123,9 @@ def main() -> None:
     for step in scenario["steps"]:
         prefs.server_url = step.get("server", scenario["server"])
         prefs.token = step.get("token", scenario["token"])
+        if "broken_import" in step:
+            results.append(broken_import(ext, step["broken_import"], Path(sys.argv[1]).parent))
+            continue
         if "library" in step:
             try:
                 res = sorted(bpy.ops.matfarm.register_library(directory=step["library"],
@@ -114,7 +136,7 @@ def main() -> None:
                     bpy.context.preferences.filepaths.asset_libraries]
             results.append({"result": res, "libraries": libs})
             continue
-        results.append(job_step(ext, step, scenario["photo"]))
+        results.append(job_step(ext, step, step.get("photo", scenario["photo"])))
     if scenario.get("save"):
         bpy.ops.wm.save_as_mainfile(filepath=scenario["save"], compress=False)
     print("RESULT " + json.dumps(results))  # noqa: T201

@@ -16,6 +16,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 SOURCE = REPO / "blender_extension"
 PHOTO = REPO / "examples" / "images" / "brick_variant.jpg"
+NOT_AN_IMAGE = REPO / "README.md"
 SMALL = {"n": 3, "k": 2, "mcmc_iters": 0, "preset": "draft"}
 """A small job: two valid candidates (the best and one alternative), no MCMC."""
 
@@ -94,10 +95,11 @@ def test_a_photo_becomes_a_material_in_blender(service, ext_zip, tmp_path):
         {**SMALL, "token": "mf_not_a_token"},
         {**SMALL, "server": "http://127.0.0.1:9"},
         {"n": 40, "k": 20, "mcmc_iters": 200, "preset": "draft", "cancel": True},
+        {**SMALL, "photo": str(NOT_AN_IMAGE)},
     ]
     results = _drive(first, {"zip": str(ext_zip), "server": service.url, "token": token,
                              "photo": str(PHOTO), "steps": steps, "save": str(saved)})
-    made, packed, bad_token, unreachable, cancelled = results
+    made, packed, bad_token, unreachable, cancelled, not_image = results
 
     # 1: the best material and one alternative, assigned, marked as assets with previews
     assert made["submitted"] == ["FINISHED"]
@@ -137,7 +139,9 @@ def test_a_photo_becomes_a_material_in_blender(service, ext_zip, tmp_path):
     assert level == "WARNING" and "was cancelled; nothing imported" in message
     job_id = message.split()[2]
     assert service.job(token, job_id)["state"] == "cancelled"
-    for r in (bad_token, unreachable, cancelled):
+    level, message = not_image["reports"][0]
+    assert level == "ERROR" and message.startswith("the server answered 400"), message
+    for r in (bad_token, unreachable, cancelled, not_image):
         assert r["new_materials"] == [] and r["imported"] == []
 
     # the token is in the preferences only: never in the saved file
@@ -152,9 +156,13 @@ def test_a_photo_becomes_a_material_in_blender(service, ext_zip, tmp_path):
     libs = _drive(second, {"zip": str(ext_zip), "server": service.url, "token": token,
                            "photo": str(PHOTO), "steps": [
                                {"library": str(good)}, {"library": str(good)},
-                               {"library": str(bad)}]})
+                               {"library": str(bad)}, {"broken_import": job["id"]}]})
     assert libs[0]["result"] == libs[1]["result"] == ["FINISHED"]
     assert [lib for lib in libs[1]["libraries"] if lib[0] == "mf test"] == \
         [["mf test", str(good.resolve())]]
     assert "is not an asset library" in libs[2]["result"][0]
     assert libs[2]["libraries"] == libs[1]["libraries"]
+    # an import that fails part-way leaves nothing behind
+    broken = libs[3]
+    assert broken["error"] and "bad.blend" in broken["error"], broken
+    assert broken["after"] == broken["before"], broken
