@@ -39,6 +39,7 @@ from matfarm.cluster.autoscale import (
 )
 from matfarm.errors import MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, failed_items, run_batch
+from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import run_job
@@ -69,8 +70,11 @@ class Runner:
     view of the shared pool."""
 
     def __init__(self, store: JobStore, shared: Any, make_farm: Any, max_jobs: int = 2,
-                 runner_id: str | None = None, isolation: str = "") -> None:
+                 runner_id: str | None = None, isolation: str = "",
+                 render_budget_s: float = 0) -> None:
         self.store, self.shared, self.make_farm = store, shared, make_farm
+        self.render_budget_s = render_budget_s
+        """Worker seconds one job may render (``jobs.budget``; 0: no limit)."""
         self.isolation = isolation
         """The OS isolation this runner's render workers are configured with."""
         self.isolation_seen: set[str] = set()
@@ -194,7 +198,11 @@ class Runner:
 
         if rec.kind == "run":
             spec = msgspec.convert(rec.spec, JobSpec)
-            result = await run_job(folder / rec.image, spec, self.make_farm(kept), folder,
+            pool: Any = kept
+            if self.render_budget_s:
+                pool = RenderBudget(kept, self.render_budget_s, lambda used, budget: progress(
+                    "budget", {"used_s": round(used, 3), "budget_s": budget}))
+            result = await run_job(folder / rec.image, spec, self.make_farm(pool), folder,
                                    progress)
             why = None if result.best is not None else "no candidate was valid"
             return _summary(result), why, result.timings.get("sampling_sampler", 0.0)
@@ -341,6 +349,9 @@ def _summary(result: Any) -> dict[str, Any]:
     if best is not None:
         out.update(selected_loss=best.selected_loss, best_loss=best.loss,
                    improvement=best.improvement, origin=best.origin)
+    if getattr(result, "stopped", None):
+        out.update(stopped=result.stopped, render_used_s=result.render_used_s,
+                   render_budget_s=result.render_budget_s)
     return out
 
 

@@ -89,4 +89,4 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
                     settings=env, gpus=gpus, threads=threads, resources=info.resources)
 
     return Runner(store, shared, make_farm, max_jobs, runner_id,
-                  isolation=wsettings.isolation)
+                  isolation=wsettings.isolation, render_budget_s=env.job_render_budget_s)

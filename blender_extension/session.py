@@ -23,7 +23,7 @@ POLL_S = 1.0
 TERMINAL = ("done", "failed", "cancelled")
 STAGES = {"library": "ranking the library", "colour_fit": "fitting colours",
           "sampler": "starting the sampler", "sampling": "sampling", "mcmc": "refining (MCMC)",
-          "export": "exporting"}
+          "export": "exporting", "budget": "render budget used up, finishing"}
 """The server's progress stages (docs/api.md, Events) as the panel words them."""
 
 

@@ -36,6 +36,7 @@ from PIL import Image
 
 from matfarm.actors.pool import RenderPool
 from matfarm.errors import InputError
+from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.models import FitRecord
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.recolour import PaletteShift, colour_params, linear_to_lab, recolour
@@ -187,7 +188,7 @@ async def fit_colours(items: Sequence[tuple[str, MaterialGraph]], photo: bytes,
     fits = [_Fit(key, graph, target) for key, graph in items]
     shifts = {i: np.zeros(4) for i, f in enumerate(fits) if f.params}
     for _ in range(STEPS + 1):
-        if not shifts:
+        if not shifts or budget_spent(pool):
             break
         got = await _render_round(pool, {i: fits[i].shifted(th) for i, th in shifts.items()},
                                   settings)

@@ -186,3 +186,10 @@ class JobResult(msgspec.Struct, frozen=True, kw_only=True):
     matfarm_version: str
     colour_fits: list[FitRecord] = []
     """Library sampler: what the colour fit did to each material tried as a candidate."""
+    stopped: str | None = None
+    """Why the job stopped short of its N/K/MCMC budget: ``render_budget`` (the service's
+    per-job render-time budget was used up, ``jobs.budget``); ``None``: it did not."""
+    render_budget_s: float | None = None
+    """The per-job render-time budget it ran under (worker seconds; ``None``: none)."""
+    render_used_s: float | None = None
+    """Worker seconds its renders took, counted against that budget."""

@@ -28,6 +28,7 @@ import msgspec
 import numpy as np
 
 from matfarm.actors.pool import RenderPool
+from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.models import CandidateRecord, JobSpec, Proposal
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.mutate import MCMC, MutationError, mutate
@@ -86,6 +87,12 @@ def _bound(done: dict[int, Tried], k: int) -> int | None:
     return valid[k - 1] if len(valid) >= k else None
 
 
+def _budget_left(pool: RenderPool, done: dict[int, Tried]) -> bool:
+    """Room for another candidate in the job's render budget (``jobs.budget``): under it, or
+    under twice it while no candidate is valid yet."""
+    return not budget_spent(pool, 1.0 if any(t.record.valid for t in done.values()) else 2.0)
+
+
 def _prefix(done: dict[int, Tried], k: int) -> tuple[int, int, bool]:
     """(n, valid count, reached K) over the finished prefix 0, 1, 2, ..."""
     i = valid = 0
@@ -117,7 +124,7 @@ async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
         while True:
             bound = _bound(done, spec.k)
             while not exhausted and not reached and len(in_flight) < limit \
-                    and (bound is None or produced <= bound):
+                    and (bound is None or produced <= bound) and _budget_left(pool, done):
                 t0 = time.monotonic()
                 try:
                     cand = await anext(stream)
@@ -209,6 +216,10 @@ async def mcmc_stage(spec: JobSpec, graph: MaterialGraph, loss: float, jpeg: byt
     chains = [Chain(graph, loss, np.random.default_rng([spec.seed, 2, c])) for c in range(c_n)]
     steps = math.ceil(budget / (c_n * b_n)) if budget else 0
     for t in range(steps):
+        if budget_spent(pool):
+            log.info("MCMC stopped after %d proposals: the job's render budget is used up",
+                     len(out.proposals))
+            break
         batch: dict[int, tuple[int, int, MaterialGraph, list[str]]] = {}
         for c, chain in enumerate(chains):
             for b in range(b_n):

@@ -24,6 +24,7 @@ import msgspec
 from matfarm import __version__
 from matfarm.actors.pool import RenderPool
 from matfarm.errors import InputError
+from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.colour_fit import fit_index
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
@@ -214,7 +215,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
                        candidates=[t.record for t in sampling.tried],
                        selected=sampling.selected, mcmc=refinement.proposals, best=best,
                        timings=timings, workers=farm.pool.size, matfarm_version=__version__,
-                       colour_fits=fits)
+                       colour_fits=fits, **_budget_fields(farm.pool))
     (out / "result.json").write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
     return result
 
@@ -244,6 +245,14 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
     return Best(loss=loss, origin=origin, selected_loss=selected,
                 improvement=(1.0 - loss / selected) if selected else 0.0,
                 vlmaterial_approximations=notes)
+
+
+def _budget_fields(pool: RenderPool) -> dict[str, Any]:
+    """``stopped``, ``render_budget_s`` and ``render_used_s`` for a budgeted pool."""
+    if not isinstance(pool, RenderBudget):
+        return {}
+    return {"stopped": "render_budget" if pool.exhausted else None,
+            "render_budget_s": pool.seconds, "render_used_s": round(pool.used, 3)}
 
 
 async def _export_top(out: Path, sampling: Sampling, count: int, pool: RenderPool,

@@ -33,6 +33,7 @@
 | ``MATFARM_AUTH_FAILURES`` | unknown tokens per client address and window, then 429 (0: off) | 20 |
 | ``MATFARM_AUTH_WINDOW_S`` | that window in seconds (an address's first failure opens it) | 60 |
 | ``MATFARM_TOKEN`` | API token for ``matfarm submit`` / ``status`` | none |
+| ``MATFARM_JOB_RENDER_BUDGET_S`` | worker seconds one service job may render (0: none) | 14400 |
 | ``MATFARM_ISOLATION`` | Blender child sandbox: ``strict``, ``basic``, ``off`` | strict if it can |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
@@ -108,6 +109,9 @@ class Settings:
     from it gets 429 until the window ends (0: no limit)."""
     auth_window_s: int = 60
     """The rate-limit window (seconds), opened by an address's first unknown token."""
+    job_render_budget_s: int = 14400
+    """Worker seconds of rendering a service job may use before it stops with what it has
+    (``jobs.budget``; 0: no limit)."""
     isolation: str = "auto"
     """OS sandbox of Blender children (``workers/isolation.py``): ``strict``, ``basic``,
     ``off``, or ``auto`` (unset: strict where the kernel allows it, else basic)."""
@@ -172,6 +176,7 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         auth_failures=_at_least(env, "MATFARM_AUTH_FAILURES", 20, 0),
         auth_window_s=_at_least(env, "MATFARM_AUTH_WINDOW_S", 60, 1),
         hf_cache=_hf_cache(env),
+        job_render_budget_s=_at_least(env, "MATFARM_JOB_RENDER_BUDGET_S", 14400, 0),
         isolation=_choice(env, "MATFARM_ISOLATION", ("auto", "strict", "basic", "off")),
     )
 
