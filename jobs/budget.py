@@ -24,7 +24,6 @@ from typing import Any
 
 from matfarm.workers.protocol import RenderRequest, RenderResult
 
-
 SHARED = ("library",)
 """Request tags (their first element) whose renders serve every job, not this one."""
 
