@@ -54,7 +54,7 @@ def flat_principled_program(color=(0.05, 0.15, 0.6, 1.0), roughness=0.2) -> str:
     )
 
 
-TIMINGS = {"timings", "exec_s", "render_s", "workers", "input"}
+TIMINGS = {"timings", "exec_s", "render_s", "workers", "input", "render_used_s"}
 """result.json fields that legitimately differ between equal runs."""
 
 
