@@ -70,8 +70,7 @@ def _provenance(job: dict, server: str, origin: str, loss: object, candidate: in
                 ) -> dict:
     summary = job.get("summary") or {}
     out = {"server": server, "job": str(job.get("id", "")), "origin": origin,
-           "metric": str(summary.get("metric", "")),
-           "matfarm_version": str(job.get("matfarm_version", summary.get("version", "")))}
+           "metric": str(summary.get("metric", ""))}
     if isinstance(loss, int | float):
         out["loss"] = float(loss)
     if candidate is not None:

@@ -240,7 +240,8 @@ class MATFARM_OT_submit(bpy.types.Operator):  # noqa: N801
         State.session = JobSession(client, image, filename, settings.spec(),
                                    top=settings.top).start()
         if not bpy.app.timers.is_registered(tick):
-            bpy.app.timers.register(tick, first_interval=TICK_S)
+            # persistent: a file opened while the job runs still gets the result
+            bpy.app.timers.register(tick, first_interval=TICK_S, persistent=True)
         self.report({"INFO"}, f"sent {filename} to {State.server}")
         return {"FINISHED"}
 
