@@ -233,11 +233,8 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
     (out / "best_vlmaterial.py").write_text(vl_text, encoding="utf-8")
     (out / "best.jpg").write_bytes(jpeg)
     origin = refinement.best_origin if improved else f"candidate:{chosen.record.index}"
-    asset = AssetInfo(name="matfarm material", description=f"matfarm {__version__}: {origin},"
-                      f" loss {loss:.6g}", tags=("matfarm",))
-    pool.submit(("export", 0), RenderRequest(request_id=uuid.uuid4().hex, source=named,
-                                             name="matfarm material", settings=settings,
-                                             export_blend=True, asset=asset))
+    pool.submit(("export", 0), _export_request(named, "matfarm material", f"{origin},"
+                                               f" loss {loss:.6g}", settings))
     _, res = await pool.next()
     if res.blend:
         (out / "best.blend").write_bytes(res.blend)
@@ -245,6 +242,16 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
     return Best(loss=loss, origin=origin, selected_loss=selected,
                 improvement=(1.0 - loss / selected) if selected else 0.0,
                 vlmaterial_approximations=notes)
+
+
+def _export_request(source: str, name: str, about: str,
+                    settings: RenderSettings) -> RenderRequest:
+    """Export ``source`` as a ``.blend`` whose material is an asset named ``name``, tagged
+    ``matfarm``, described as ``matfarm <version>: <about>``."""
+    asset = AssetInfo(name=name, description=f"matfarm {__version__}: {about}",
+                      tags=("matfarm",))
+    return RenderRequest(request_id=uuid.uuid4().hex, source=source, name=name,
+                         settings=settings, export_blend=True, asset=asset)
 
 
 def _budget_fields(pool: RenderPool) -> dict[str, Any]:
@@ -260,16 +267,13 @@ async def _export_top(out: Path, sampling: Sampling, count: int, pool: RenderPoo
     """``candidates/cand_NNN.blend`` for the ``count`` best valid candidates after the
     selected one (lowest loss first), each material marked as an asset like ``best.blend``."""
     ranked = sorted((t for t in sampling.tried if t.record.valid and t.record.loss is not None
-                     and t.record.index != sampling.tried[sampling.selected].record.index),
+                     and t.record.index != sampling.selected),
                     key=lambda t: (t.record.loss, t.record.index))[:count]
     for t in ranked:
-        asset = AssetInfo(name=f"matfarm candidate {t.record.index}",
-                          description=f"matfarm {__version__}: candidate:{t.record.index}"
-                          f" ({t.record.origin}), loss {t.record.loss:.6g}",
-                          tags=("matfarm",))
-        pool.submit(("export", t.record.index), RenderRequest(
-            request_id=uuid.uuid4().hex, source=to_named(t.result.graph),
-            name=asset.name, settings=settings, export_blend=True, asset=asset))
+        r = t.record
+        pool.submit(("export", r.index), _export_request(
+            to_named(t.result.graph), f"matfarm candidate {r.index}",
+            f"candidate:{r.index} ({r.origin}), loss {r.loss:.6g}", settings))
     for _ in ranked:
         (_, index), res = await pool.next()
         if res.blend:
