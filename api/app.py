@@ -43,7 +43,14 @@ from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, job_specs, with_job_specs
 from matfarm.jobs.keys import PRIORITIES
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.store import RENDER_BUCKETS, STATES, TERMINAL, JobRecord, JobStore
+from matfarm.jobs.store import (
+    RENDER_BUCKETS,
+    STATES,
+    TERMINAL,
+    JobLimitError,
+    JobRecord,
+    JobStore,
+)
 
 STATIC = Path(__file__).parent / "static"
 CANDIDATE_FILE = re.compile(r"^candidates/cand_\d{3}(\.jpg|\.py|\.blend|_response\.txt)$")
@@ -182,6 +189,8 @@ class Context:
         nothing is queued)."""
         try:
             return await asyncio.to_thread(create, *args)
+        except JobLimitError as err:
+            raise ApiError(429, "too_many_jobs", str(err)) from err
         except OSError as err:
             if err.errno not in (errno.ENOSPC, errno.EDQUOT):
                 raise

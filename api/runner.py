@@ -23,7 +23,7 @@ import socket
 import time
 import traceback
 import uuid
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -47,7 +47,7 @@ from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
 
 log = logging.getLogger(__name__)
 SAMPLING_KEYS = ("tried", "valid", "n", "k", "k_target", "n_max")
-BATCH_KEYS = ("total", "done", "failed", "resumed")
+BATCH_KEYS = ("total", "done", "failed", "resumed", "skipped")
 DISK_FULL = (errno.ENOSPC, errno.EDQUOT)
 TICK_S = 0.5
 TOUCH_S = 5.0
@@ -63,6 +63,8 @@ class Active:
     task: asyncio.Task
     progress: dict[str, Any] = field(default_factory=dict)
     written: float = 0.0
+    budget: Any = None
+    """A batch's :class:`RenderBudget` (its used seconds go into the checkpoint)."""
 
 
 class Runner:
@@ -71,10 +73,13 @@ class Runner:
 
     def __init__(self, store: JobStore, shared: Any, make_farm: Any, max_jobs: int = 2,
                  runner_id: str | None = None, isolation: str = "",
-                 render_budget_s: float = 0) -> None:
+                 render_budget_s: float = 0, batch_budget_s: float = 0) -> None:
         self.store, self.shared, self.make_farm = store, shared, make_farm
         self.render_budget_s = render_budget_s
-        """Worker seconds one job may render (``jobs.budget``; 0: no limit)."""
+        """Worker seconds one job, or one pipeline run of a batch, may render
+        (``jobs.budget``; 0: no limit)."""
+        self.batch_budget_s = batch_budget_s
+        """Worker seconds one batch may render in all (0: no limit)."""
         self.isolation = isolation
         """The OS isolation this runner's render workers are configured with."""
         self.isolation_seen: set[str] = set()
@@ -198,20 +203,29 @@ class Runner:
 
         if rec.kind == "run":
             spec = msgspec.convert(rec.spec, JobSpec)
-            pool: Any = kept
-            if self.render_budget_s:
-                pool = RenderBudget(kept, self.render_budget_s, lambda used, budget: progress(
-                    "budget", {"used_s": round(used, 3), "budget_s": budget}))
-            result = await run_job(folder / rec.image, spec, self.make_farm(pool), folder,
-                                   progress)
+            farm = replace(self.make_farm(kept), render_budget_s=self.render_budget_s)
+            result = await run_job(folder / rec.image, spec, farm, folder, progress)
             why = None if result.best is not None else "no candidate was valid"
             return _summary(result), why, result.timings.get("sampling_sampler", 0.0)
         # A batch resumes item by item from its own ledger; its renders are not kept here.
         spec = batch_spec(rec.kind, rec.spec)
-        summary = await run_batch(rec.kind, spec, folder / rec.image, self.make_farm(view),
-                                  folder / "output", progress)
+        pool: Any = view
+        if self.batch_budget_s:
+            used = float(self.store.checkpoint(rec.id).get("render_used_s") or 0.0)
+            pool = RenderBudget(view, self.batch_budget_s, lambda u, b: progress(
+                "budget", {"used_s": round(u, 3), "budget_s": b, "scope": "batch"}), used)
+            if rec.id in self.active:
+                self.active[rec.id].budget = pool
+        farm = replace(self.make_farm(pool), render_budget_s=self.render_budget_s)
+        summary = await run_batch(rec.kind, spec, folder / rec.image, farm, folder / "output",
+                                  progress)
+        if isinstance(pool, RenderBudget):
+            summary.update(render_budget_s=pool.seconds, render_used_s=round(pool.used, 3))
+            if summary.get("skipped"):
+                summary["stopped"] = "render_budget"
         failed, total = failed_items(summary)
-        why = f"every item failed ({failed})" if total and failed >= total else None
+        ran = total - int(summary.get("skipped", 0))
+        why = f"every item failed ({failed})" if ran and failed >= ran else None
         return _jsonable(summary), why, 0.0
 
     def _progress(self, job_id: str, kept: KeptRenders, stage: str, info: dict) -> None:
@@ -242,8 +256,9 @@ class Runner:
                 r.progress = snapshot
                 return True
             store.update(job_id, change)
+            used = {} if act.budget is None else {"render_used_s": round(act.budget.used, 3)}
             store.save_checkpoint(job_id, {"stage": stage, "renders_kept": kept.kept(),
-                                           **snapshot})
+                                           **snapshot, **used})
 
     def _observe(self, result: Any) -> None:
         if result.isolation:

@@ -43,7 +43,8 @@ def service_store(env: Any, own: bool = False, command: str = "matfarm") -> Iter
 def open_store(env: Any, url: str) -> JobStore:
     """The job store on the Redis at ``url`` (``redis://``, ``rediss://`` or ``unix://``)."""
     paths = Paths(Path(env.data_dir).expanduser())
-    return JobStore(connect_redis(url), paths.artifacts, reclaim_ms=env.reclaim_ms)
+    return JobStore(connect_redis(url), paths.artifacts, reclaim_ms=env.reclaim_ms,
+                    user_jobs=env.user_jobs)
 
 
 def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
@@ -89,4 +90,5 @@ def build_runner(env: Any, store: JobStore, workers: int | None, max_jobs: int,
                     settings=env, gpus=gpus, threads=threads, resources=info.resources)
 
     return Runner(store, shared, make_farm, max_jobs, runner_id,
-                  isolation=wsettings.isolation, render_budget_s=env.job_render_budget_s)
+                  isolation=wsettings.isolation, render_budget_s=env.job_render_budget_s,
+                  batch_budget_s=env.batch_render_budget_s)

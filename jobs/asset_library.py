@@ -51,10 +51,12 @@ from matfarm.jobs.batch import (
     _quiet,
     check_batch_folder,
     collect,
+    outcome_fields,
     run_items,
     safe_part,
     write_json,
 )
+from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.library_index import library_renders
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.run import Farm, run_job
@@ -297,10 +299,9 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
         await _prime_library(share, farm, ctx.settings.threads)
     works = [(p.item.id, _work(ctx, p)) for p in planned]
     outcome = await run_items(works, ledger, parallel or max(1, 2 * farm.pool.size), progress,
-                              retry_failed, stage="library")
+                              retry_failed, stage="library", spent=lambda: budget_spent(farm.pool))
     summary = finish(out, ledger, spec)
-    return {**summary, "items": outcome.total, "total": outcome.total, "done": outcome.done,
-            "failed": outcome.failed, "resumed": outcome.resumed}
+    return {**summary, "items": outcome.total, **outcome_fields(outcome)}
 
 
 async def _prime_library(share: FarmShare, farm: Farm, threads: int) -> None:

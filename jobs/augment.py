@@ -57,6 +57,7 @@ from matfarm.jobs.batch import (
     run_items,
     write_json,
 )
+from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.materials.downgrade import to_33
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.mutate import AUG, MutationError, mutate
@@ -533,11 +534,14 @@ async def augment(inputs: list[Path], spec: AugmentSpec, farm: Farm, out: Path,
 
     outcome = await run_items([(i.id, work(i)) for i in items], ledger,
                               parallel or 2 * max(1, farm.pool.size), progress,
-                              retry_failed, stage="augment")
+                              retry_failed, stage="augment",
+                              spent=lambda: budget_spent(farm.pool))
     done = {i.id: ledger.entries[i.id] for i in items
             if ledger.entries.get(i.id, {}).get("state") == "done"}
     lines = package(out, done, spec)
     summary = _summary(items, ledger, spec, counter, lines, outcome.resumed)
+    if outcome.skipped:
+        summary["skipped"] = outcome.skipped
     write_json(out / "summary.json", summary)
     shutil.rmtree(out / PARTIAL, ignore_errors=True)
     return summary

@@ -159,14 +159,19 @@ class Outcome:
     failed: int
     resumed: int
     """Items the ledger already had (not run again)."""
+    skipped: int = 0
+    """Items not started because the batch's render budget was used up (not in the ledger:
+    a later run of the batch runs them)."""
 
 
 async def run_items(items: list[tuple[str, Callable[[], Awaitable[dict[str, Any]]]]],
                     ledger: Ledger, parallel: int, progress: BatchProgress = _quiet,
-                    retry_failed: bool = False, stage: str = "batch") -> Outcome:
+                    retry_failed: bool = False, stage: str = "batch",
+                    spent: Callable[[], bool] | None = None) -> Outcome:
     """Run each ``(id, work)`` not yet finished, ``parallel`` at once; ``work()`` returns what
     the ledger keeps for the item. A :class:`MatfarmError` (bad input) or any other exception
-    (a bug, logged with its traceback) fails that item only."""
+    (a bug, logged with its traceback) fails that item only. Once ``spent()`` is true (the
+    batch's render budget, ``jobs.budget``), items not yet started are skipped."""
     todo = [(k, w) for k, w in items if not ledger.finished(k, retry_failed)]
     waiting = {k for k, _ in todo}
     resumed = len(items) - len(todo)
@@ -174,11 +179,16 @@ async def run_items(items: list[tuple[str, Callable[[], Awaitable[dict[str, Any]
     before = {k: ledger.entries[k]["state"] for k, _ in items
               if k in ledger.entries and k not in waiting}
     state = {"total": len(items), "done": sum(1 for v in before.values() if v == "done"),
-             "failed": sum(1 for v in before.values() if v == "failed"), "resumed": resumed}
+             "failed": sum(1 for v in before.values() if v == "failed"), "resumed": resumed,
+             "skipped": 0}
     progress(stage, {**state, "item": None})
 
     async def one(key: str, work: Callable[[], Awaitable[dict[str, Any]]]) -> None:
         async with gate:
+            if spent is not None and spent():
+                state["skipped"] += 1
+                progress(stage, {**state, "item": key, "state": "skipped"})
+                return
             progress(stage, {**state, "item": key, "state": "start"})
             try:
                 info = await work()
@@ -202,7 +212,16 @@ async def run_items(items: list[tuple[str, Callable[[], Awaitable[dict[str, Any]
 
     await asyncio.gather(*(one(k, w) for k, w in todo))
     return Outcome(total=len(items), done=state["done"], failed=state["failed"],
-                   resumed=resumed)
+                   resumed=resumed, skipped=state["skipped"])
+
+
+def outcome_fields(outcome: Outcome) -> dict[str, int]:
+    """A batch summary's counts (``skipped`` only when the render budget skipped items)."""
+    out = {"total": outcome.total, "done": outcome.done, "failed": outcome.failed,
+           "resumed": outcome.resumed}
+    if outcome.skipped:
+        out["skipped"] = outcome.skipped
+    return out
 
 
 def write_json(path: Path, value: Any) -> None:

@@ -15,6 +15,13 @@ spent on colour fitting still leaves a result, and a job whose programs never re
 ends). The job then ends as usual with the best it has, its result saying
 ``stopped: "render_budget"``. Overshoot is at most one round of requests; the export of the
 best material is always allowed (one render).
+
+Batches (``eval``, ``library``, ``augment`` jobs) have two budgets: each pipeline run inside
+one (an image of an evaluation or of a library build) gets the per-job budget, as a ``run``
+job would (``Farm.render_budget_s``), and the batch as a whole gets
+``MATFARM_BATCH_RENDER_BUDGET_S``: once the batch has used it, the items not yet started are
+skipped (not run, not in the ledger, counted as ``skipped``); the items already running
+finish. A resumed batch starts from the worker seconds its checkpoint recorded.
 """
 
 from __future__ import annotations
@@ -28,15 +35,25 @@ SHARED = ("library",)
 """Request tags (their first element) whose renders serve every job, not this one."""
 
 
+def shared(tag: Hashable) -> bool:
+    """Whether a result's tag marks a shared render; a pool view's ``(key, tag)`` wrapping
+    (a batch's items each have one) is looked through."""
+    while isinstance(tag, tuple) and len(tag) == 2 and isinstance(tag[1], tuple):
+        tag = tag[1]
+    return isinstance(tag, tuple) and bool(tag) and tag[0] in SHARED
+
+
 class RenderBudget:
     """A render pool (the ``RenderPool`` interface) that counts its results' worker time."""
 
     def __init__(self, pool: Any, seconds: float,
-                 on_exhausted: Callable[[float, float], None] | None = None) -> None:
+                 on_exhausted: Callable[[float, float], None] | None = None,
+                 used: float = 0.0) -> None:
         if seconds <= 0:
             raise ValueError("a render budget must be positive")
         self.pool, self.seconds, self.on_exhausted = pool, float(seconds), on_exhausted
-        self.used = 0.0
+        self.used = max(0.0, float(used))
+        """Worker seconds counted so far (``used``: what an earlier attempt counted)."""
         self.exhausted = False
 
     @property
@@ -54,7 +71,7 @@ class RenderBudget:
     async def next(self) -> tuple[Hashable, RenderResult]:
         """The next result, its worker time counted."""
         tag, res = await self.pool.next()
-        if not (isinstance(tag, tuple) and tag and tag[0] in SHARED):
+        if not shared(tag):
             self.used += max(0.0, res.exec_s) + max(0.0, res.render_s)
         if not self.exhausted and self.used >= self.seconds:
             self.exhausted = True

@@ -40,9 +40,11 @@ from matfarm.jobs.batch import (
     _quiet,
     check_batch_folder,
     collect,
+    outcome_fields,
     run_items,
     safe_part,
 )
+from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import Farm, prepare_input, run_job
@@ -338,9 +340,9 @@ async def evaluate(dataset: Path, spec: EvalSpec, farm: Farm, out: Path,
     ledger = Ledger(out)
     ev = Evaluation(items, spec, farm, out)
     t0 = time.monotonic()
-    outcome = await run_items(ev.work(), ledger, parallel, progress, retry_failed, "eval")
-    summary = {"items": len(items), "runs": outcome.total, "total": outcome.total,
-               "done": outcome.done, "failed": outcome.failed, "resumed": outcome.resumed,
+    outcome = await run_items(ev.work(), ledger, parallel, progress, retry_failed, "eval",
+                              spent=lambda: budget_spent(farm.pool))
+    summary = {"items": len(items), "runs": outcome.total, **outcome_fields(outcome),
                "wall_s": time.monotonic() - t0, "workers": farm.pool.size,
                "parallel": parallel, "unavailable_metrics": ev.unavailable}
     write_reports(out, spec, items, ledger, summary)

@@ -24,6 +24,11 @@ def jobs_of(owner: str) -> str:
     return f"{PREFIX}jobs:owner:{owner}"
 
 
+def unfinished_of(owner: str) -> str:
+    """Set: an owner's queued and running job ids (the per-owner limit counts them)."""
+    return f"{PREFIX}jobs:unfinished:{owner}"
+
+
 def all_jobs() -> str:
     """Sorted set: every job id by creation time."""
     return f"{PREFIX}jobs:all"

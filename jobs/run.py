@@ -15,7 +15,7 @@ import io
 import time
 import uuid
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -97,6 +97,9 @@ class Farm:
     """The cluster's resources (``ray.cluster_resources()``): where GPU replicas may go."""
     threads: int | None = None
     """Render threads to use with the spec's preset (when ``render_settings`` is None)."""
+    render_budget_s: float = 0
+    """Worker seconds each pipeline run on this farm may render (``jobs.budget``; 0: no
+    limit). The service sets it for its jobs and for every pipeline run inside a batch."""
 
     def scoring(self) -> Any:
         """The scoring configuration of this farm's settings (``MATFARM_VGG19_WEIGHTS`` ...);
@@ -125,6 +128,10 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
                   progress: Progress = _quiet) -> JobResult:
     """Run the pipeline on ``image`` and write the output directory ``out``."""
     spec.check()
+    if farm.render_budget_s and not isinstance(farm.pool, RenderBudget):
+        farm = replace(farm, pool=RenderBudget(farm.pool, farm.render_budget_s, lambda u, b:
+                                               progress("budget", {"used_s": round(u, 3),
+                                                                   "budget_s": b})))
     t_start = time.monotonic()
     target = await asyncio.to_thread(prepare_input, image)
     out.mkdir(parents=True, exist_ok=True)

@@ -26,7 +26,7 @@ from typing import Any
 
 import msgspec
 
-from matfarm.errors import InputError
+from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs import keys
 from matfarm.jobs.models import JobSpec
 
@@ -77,12 +77,18 @@ def connect_redis(url: str) -> Any:
         retry_on_error=[redis.ConnectionError, redis.TimeoutError, ConnectionError])
 
 
+class JobLimitError(MatfarmError):
+    """The owner already has as many unfinished jobs as one owner may (the API's 429)."""
+
+
 class JobStore:
     """See the module docstring."""
 
     def __init__(self, client: Any, artifacts: Path, retention_s: float = 30 * 86400,
-                 reclaim_ms: int = 30000) -> None:
+                 reclaim_ms: int = 30000, user_jobs: int = 0) -> None:
         self.r = client
+        self.user_jobs = user_jobs
+        """Unfinished (queued or running) jobs one owner may have (0: no limit)."""
         self.artifacts = artifacts
         self.retention_s = retention_s
         self.reclaim_ms = reclaim_ms
@@ -144,14 +150,20 @@ class JobStore:
                         return first, False
                     time.sleep(0.1)
                 raise InputError("a job with this idempotency key is still being created")
+
+        def undo() -> None:
+            self.r.srem(keys.unfinished_of(owner), job_id)
+            if idempotency_key is not None:
+                self.r.delete(keys.idempotency(owner, digest))
+
+        self._reserve(owner, job_id, undo)
         folder = self.folder(job_id)
         try:
             folder.mkdir(parents=True)
             name = write(folder)
         except OSError:
             shutil.rmtree(folder, ignore_errors=True)  # nothing half-written stays
-            if idempotency_key is not None:
-                self.r.delete(keys.idempotency(owner, digest))
+            undo()
             raise
         rec = JobRecord(id=job_id, owner=owner, kind=kind, priority=priority, image=name,
                         spec=spec, created=time.time())
@@ -164,6 +176,23 @@ class JobStore:
         pipe.execute()
         self.event(job_id, "state", {"state": "queued"})
         return rec, True
+
+    def _reserve(self, owner: str, job_id: str, undo: Callable[[], None]) -> None:
+        """Count ``job_id`` among the owner's unfinished jobs; past the limit, undo and raise
+        :class:`JobLimitError` (add-then-count: two racing submissions cannot both pass)."""
+        pipe = self.r.pipeline()
+        pipe.sadd(keys.unfinished_of(owner), job_id)
+        pipe.scard(keys.unfinished_of(owner))
+        count = pipe.execute()[1]
+        if self.user_jobs and count > self.user_jobs:
+            undo()
+            raise JobLimitError(
+                f"{owner} has {count - 1} unfinished jobs and the limit is {self.user_jobs}"
+                " (MATFARM_USER_JOBS); submit again when some have ended, or cancel some")
+
+    def unfinished(self, owner: str) -> int:
+        """How many queued or running jobs ``owner`` has."""
+        return int(self.r.scard(keys.unfinished_of(owner)))
 
     def get(self, job_id: str) -> JobRecord | None:
         """The record, or None."""
@@ -193,6 +222,7 @@ class JobStore:
                         pipe.srem(keys.in_state(before), job_id)
                         pipe.sadd(keys.in_state(rec.state), job_id)
                         if rec.state in TERMINAL:
+                            pipe.srem(keys.unfinished_of(rec.owner), job_id)
                             pipe.expire(key, int(self.retention_s))
                             pipe.expire(keys.events(job_id), int(self.retention_s))
                             pipe.delete(keys.checkpoint(job_id))

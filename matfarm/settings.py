@@ -34,6 +34,8 @@
 | ``MATFARM_AUTH_WINDOW_S`` | that window in seconds (an address's first failure opens it) | 60 |
 | ``MATFARM_TOKEN`` | API token for ``matfarm submit`` / ``status`` | none |
 | ``MATFARM_JOB_RENDER_BUDGET_S`` | worker seconds one service job may render (0: none) | 14400 |
+| ``MATFARM_BATCH_RENDER_BUDGET_S`` | worker seconds a service batch may render (0: none) | 172800 |
+| ``MATFARM_USER_JOBS`` | unfinished jobs one token owner may have (0: no limit) | 100 |
 | ``MATFARM_ISOLATION`` | Blender child sandbox: ``strict``, ``basic``, ``off`` | strict if it can |
 | ``HF_HUB_CACHE`` | Hugging Face hub cache (``HF_HOME/hub`` if unset) | transformers' default |
 """
@@ -111,7 +113,13 @@ class Settings:
     """The rate-limit window (seconds), opened by an address's first unknown token."""
     job_render_budget_s: int = 14400
     """Worker seconds of rendering a service job may use before it stops with what it has
-    (``jobs.budget``; 0: no limit)."""
+    (``jobs.budget``; 0: no limit); each pipeline run inside a batch gets the same."""
+    batch_render_budget_s: int = 172800
+    """Worker seconds a service batch may use in all; past it, its items not yet started are
+    skipped (``jobs.budget``; 0: no limit)."""
+    user_jobs: int = 100
+    """Unfinished (queued or running) jobs one token owner may have; a submission past it
+    gets 429 (0: no limit)."""
     isolation: str = "auto"
     """OS sandbox of Blender children (``workers/isolation.py``): ``strict``, ``basic``,
     ``off``, or ``auto`` (unset: strict where the kernel allows it, else basic)."""
@@ -177,6 +185,8 @@ def load_settings(env: Mapping[str, str] | None = None) -> Settings:
         auth_window_s=_at_least(env, "MATFARM_AUTH_WINDOW_S", 60, 1),
         hf_cache=_hf_cache(env),
         job_render_budget_s=_at_least(env, "MATFARM_JOB_RENDER_BUDGET_S", 14400, 0),
+        batch_render_budget_s=_at_least(env, "MATFARM_BATCH_RENDER_BUDGET_S", 172800, 0),
+        user_jobs=_at_least(env, "MATFARM_USER_JOBS", 100, 0),
         isolation=_choice(env, "MATFARM_ISOLATION", ("auto", "strict", "basic", "off")),
     )
 

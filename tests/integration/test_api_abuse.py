@@ -17,6 +17,7 @@ import pytest
 from matfarm.api.app import ApiSettings
 from matfarm.api.batches import BatchLimits
 from matfarm.api.uploads import UploadLimits
+from matfarm.settings import load_settings
 from tests.inprocess import api_client, needs_redis, queued, redis_store  # noqa: F401
 from tests.service import ROOT
 
@@ -150,6 +151,45 @@ def test_rate_limit_settings_come_from_the_environment():
                 {"MATFARM_AUTH_WINDOW_S": "soon"}):
         with pytest.raises(ConfigError):
             load_settings(env)
+
+
+def test_one_owner_cannot_queue_more_than_the_limit(redis_store):  # noqa: F811
+    """``MATFARM_USER_JOBS``: a submission past an owner's unfinished jobs gets 429 and queues
+    nothing; repeats of an accepted idempotent request, other owners, and the owner once a job
+    has ended are not held back."""
+    assert load_settings({}).user_jobs == 100 and load_settings(
+        {"MATFARM_USER_JOBS": "0"}).user_jobs == 0
+    redis_store.user_jobs = 2
+    try:
+        client = api_client(redis_store)
+        flood = {"Authorization": f"Bearer {redis_store.create_token('flood', 'user')}"}
+        calm = {"Authorization": f"Bearer {redis_store.create_token('calm', 'user')}"}
+        first = client.post("/v1/jobs", headers={**flood, "Idempotency-Key": "one"},
+                            files={"image": JPEG})
+        assert first.status_code == 201, first.text
+        second = client.post("/v1/batches", headers=flood, data={"kind": "augment"},
+                             files=[("files", ("a.py", PROGRAM))])
+        assert second.status_code == 201, second.text
+        before = queued(redis_store)
+        for resp in (client.post("/v1/jobs", headers=flood, files={"image": JPEG}),
+                     client.post("/v1/batches", headers=flood, data={"kind": "augment"},
+                                 files=[("files", ("a.py", PROGRAM))])):
+            error = _is_json_error(resp, 429)
+            assert error["code"] == "too_many_jobs" and "limit is 2" in error["message"]
+        assert queued(redis_store) == before and redis_store.unfinished("flood") == 2
+        again = client.post("/v1/jobs", headers={**flood, "Idempotency-Key": "one"},
+                            files={"image": JPEG})
+        assert again.status_code == 200 and again.json()["id"] == first.json()["id"]
+        assert client.post("/v1/jobs", headers=calm, files={"image": JPEG}).status_code == 201
+
+        def ended(r):
+            r.state = "done"
+        redis_store.update(first.json()["id"], ended)
+        assert redis_store.unfinished("flood") == 1
+        assert client.post("/v1/jobs", headers=flood, files={"image": JPEG}).status_code == 201
+        assert redis_store.unfinished("flood") == 2
+    finally:
+        redis_store.user_jobs = 0
 
 
 # -- hostile uploads and specs --------------------------------------------------------------

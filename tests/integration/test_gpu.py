@@ -27,3 +27,16 @@ def test_gpu_engines_render_valid(settings):
     with Supervisor(WorkerSettings(render=settings)) as sup:
         res = sup.render(request(noise_program(), settings))
     assert res.valid, res.reason
+
+
+def test_a_strict_sandbox_renders_on_the_gpu():
+    """The GPU's device nodes bound into the strict sandbox are enough for OptiX."""
+    from matfarm.workers.isolation import strict_problem
+
+    if strict_problem() is not None:
+        pytest.fail(f"strict isolation unavailable on the GPU machine: {strict_problem()}")
+    settings = RenderSettings(device="optix")
+    with Supervisor(WorkerSettings(render=settings, isolation="strict")) as sup:
+        assert sup.isolation == "strict"
+        res = sup.render(request(noise_program(), settings))
+    assert res.valid and res.isolation == "strict", res.reason

@@ -4,7 +4,9 @@
 from __future__ import annotations
 
 import errno
+import os
 import struct
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -16,6 +18,7 @@ from matfarm.workers.isolation import (
     Jail,
     bwrap_command,
     seccomp_program,
+    strict_problem,
 )
 
 ALLOW, KILL = 0x7FFF0000, 0x80000000
@@ -84,6 +87,39 @@ def test_the_bwrap_command_isolates_everything_but_the_workdir(tmp_path):
     assert not {str(Path.home()), "/root", "/etc/shadow", "/etc", "/"} & sources
     assert cmd.index("--remount-ro") > cmd.index("--bind")
     assert "/dev/dri" not in cmd  # GPU device nodes only for GPU children
+
+
+@pytest.mark.skipif(strict_problem() is not None,
+                    reason=f"strict isolation unavailable: {strict_problem()}")
+def test_a_gpu_child_sees_the_gpu_device_nodes_and_a_cpu_child_none(tmp_path, monkeypatch):
+    """GPU presets bind the GPU's device nodes into the sandbox's minimal /dev, and only those.
+    This machine has no GPU: two device nodes it has stand in for them (the binding does not
+    depend on what the node is; tests/integration/test_gpu.py renders through a real GPU in
+    the sandbox where there is one)."""
+    stand_ins = [d for d in ("/dev/kvm", "/dev/vga_arbiter", "/dev/hwrng", "/dev/fuse")
+                 if os.path.exists(d)][:2]
+    if len(stand_ins) < 2:
+        pytest.skip("no spare device nodes to stand in for a GPU's")
+    monkeypatch.setattr(isolation, "_GPU_DEVICES", (*stand_ins, "/dev/matfarm-none*"))
+    seen = {}
+    for gpu in (True, False):
+        r, w = os.pipe()
+        try:
+            cmd = bwrap_command(Jail(workdir=tmp_path, read_only=(), gpu=gpu), r)
+            os.write(w, seccomp_program())
+            os.close(w)
+            w = -1
+            done = subprocess.run([*cmd, "ls", "/dev"], pass_fds=(r,), capture_output=True,
+                                  text=True, timeout=60, check=True)
+        finally:
+            os.close(r)
+            if w >= 0:
+                os.close(w)
+        seen[gpu] = set(done.stdout.split())
+    names = {Path(d).name for d in stand_ins}
+    assert names <= seen[True] and not names & seen[False], seen
+    assert seen[True] - names == seen[False]  # nothing else of the host's /dev
+    assert not {"vda", "kmsg", "loop0", "tty0"} & seen[True]
 
 
 def test_a_mode_that_does_not_exist_is_refused():
