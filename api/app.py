@@ -37,12 +37,13 @@ from matfarm.api.batches import (
     output_names,
     write_archive,
 )
-from matfarm.api.runner import DOWNLOADS, artifact_names
+from matfarm.api.runner import artifact_names
 from matfarm.api.uploads import UploadLimits, check_image
 from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, job_specs, with_job_specs
 from matfarm.jobs.keys import PRIORITIES
 from matfarm.jobs.models import JobSpec
+from matfarm.jobs.outputs import downloadable
 from matfarm.jobs.store import (
     RENDER_BUCKETS,
     STATES,
@@ -53,7 +54,6 @@ from matfarm.jobs.store import (
 )
 
 STATIC = Path(__file__).parent / "static"
-CANDIDATE_FILE = re.compile(r"^candidates/cand_\d{3}(\.jpg|\.py|\.blend|_response\.txt)$")
 MAX_SPEC_BYTES = 16384
 
 
@@ -381,7 +381,7 @@ def job_events(job_id: str, after: str | None = None,
 def artifact(job_id: str, name: str, c: Context = Depends(ctx),
              who: tuple[str, str] = Depends(caller)) -> Any:
     c.own(job_id, who)
-    if name not in DOWNLOADS and not CANDIDATE_FILE.fullmatch(name):
+    if not downloadable(name):
         raise ApiError(404, "not_found", f"no artifact {name!r}")
     folder = c.store.folder(job_id).resolve()
     path = (folder / name).resolve()

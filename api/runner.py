@@ -41,6 +41,7 @@ from matfarm.errors import MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, failed_items, run_batch
 from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.models import JobSpec
+from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import run_job
 from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
@@ -377,13 +378,4 @@ def _jsonable(value: Any) -> Any:
 
 def artifact_names(folder: Path) -> list[str]:
     """The downloadable files of a job folder (top level and candidates)."""
-    names = [p.name for p in sorted(folder.glob("*")) if p.is_file() and
-             p.name in DOWNLOADS]
-    cands = folder / "candidates"
-    if cands.is_dir():
-        names += [f"candidates/{p.name}" for p in sorted(cands.iterdir())]
-    return names
-
-
-DOWNLOADS = ("input.jpg", "best.py", "best_vlmaterial.py", "best.jpg", "best.blend",
-             "result.json")
+    return RunFolder(folder).downloads()

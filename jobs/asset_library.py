@@ -59,6 +59,7 @@ from matfarm.jobs.batch import (
 from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.library_index import library_renders
 from matfarm.jobs.models import JobSpec
+from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.run import Farm, run_job
 from matfarm.workers.protocol import AssetInfo, RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings
@@ -334,7 +335,7 @@ async def _image_item(ctx: _Ctx, p: Planned, farm: Farm) -> dict[str, Any]:
              "improvement": best.improvement, "origin": best.origin, "seed": ctx.spec.job.seed,
              "n": result.n, "k": result.k, "mcmc_iters": ctx.spec.job.mcmc_iters,
              "run": (run_dir.relative_to(ctx.out)).as_posix(), "matfarm_version": __version__}
-    source = (run_dir / "best.py").read_text(encoding="utf-8")
+    source = RunFolder(run_dir).best_program.read_text(encoding="utf-8")
     res = await _export(ctx, farm.pool, p, p.name, source, _description(p.name, facts))
     if not res.valid:
         raise InputError(f"the best material did not export: {res.error_kind}: {res.reason}")

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from matfarm.jobs.batch import Item, Ledger
+from matfarm.jobs.outputs import CANDIDATES, candidate_name
 
 HIGHER_IS_BETTER = {"clip"}
 BEFORE = " (before MCMC)"
@@ -227,8 +228,8 @@ def _html_run(entry: dict[str, Any] | None, config: str, item: str, main: str | 
     figs = [_img(f"{base}/best.jpg", f"{config} best: {entry['metric']} "
                  f"{_fmt(entry['best_loss'])} ({entry['best_origin']})")]
     if entry.get("mcmc"):
-        figs.append(_img(f"{base}/candidates/cand_{entry['selected']:03d}.jpg",
+        figs.append(_img(f"{base}/{CANDIDATES}/{candidate_name(entry['selected'], '.jpg')}",
                          f"before MCMC: {_fmt(entry['selected_loss'])}"))
-    figs += [_img(f"{base}/candidates/cand_{index:03d}.jpg", f"#{index}: {_fmt(loss)}")
+    figs += [_img(f"{base}/{CANDIDATES}/{candidate_name(index, '.jpg')}", f"#{index}: {_fmt(loss)}")
              for index, loss in entry.get("top", [])]
     return f"<div><h3>{html.escape(config)}</h3>{''.join(figs)}</div>"

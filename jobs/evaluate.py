@@ -46,6 +46,7 @@ from matfarm.jobs.batch import (
 )
 from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.models import JobSpec
+from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import Farm, prepare_input, run_job
 from matfarm.workers.protocol import RenderRequest
@@ -258,8 +259,9 @@ class Evaluation:
             return {**entry, "valid": False}
         ranked = sorted((c for c in result.candidates if c.loss is not None),
                         key=lambda c: c.loss)
-        selected = (folder / "candidates" / f"cand_{result.selected:03d}.jpg").read_bytes()
-        best = (folder / "best.jpg").read_bytes()
+        files = RunFolder(folder)
+        selected = files.candidate(result.selected, ".jpg").read_bytes()
+        best = files.best_render.read_bytes()
         scores = await self.score(target, [best, selected])
         return {**entry, "valid": True, "selected_loss": result.best.selected_loss,
                 "best_loss": result.best.loss, "improvement": result.best.improvement,

@@ -28,6 +28,7 @@ from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.colour_fit import fit_index
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
+from matfarm.jobs.outputs import RunFolder, candidate_index
 from matfarm.jobs.pipeline import (
     Progress,
     Refinement,
@@ -135,7 +136,7 @@ async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
     t_start = time.monotonic()
     target = await asyncio.to_thread(prepare_input, image)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "input.jpg").write_bytes(target)
+    RunFolder(out).input.write_bytes(target)
     settings = farm.settings_for(spec.preset)
     metric = choose_metric(spec.metric, farm.scoring())
     scorer = await _make_scorer(farm, metric, target)
@@ -188,12 +189,12 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
     sampler = farm.make_sampler(factory, options) if farm.make_sampler else factory()
     timings["sampler_start"] = time.monotonic() - t0
     try:
-        folder = out / "candidates"
-        folder.mkdir(exist_ok=True)
+        files = RunFolder(out)
+        files.candidates.mkdir(exist_ok=True)
         sampling = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
                                                                    seed=spec.seed),
                                       farm.pool, scorer, settings, progress,
-                                      functools.partial(_write_candidate, folder))
+                                      functools.partial(_write_candidate, files))
     finally:
         if hasattr(sampler, "close"):
             sampler.close()
@@ -223,7 +224,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
                        selected=sampling.selected, mcmc=refinement.proposals, best=best,
                        timings=timings, workers=farm.pool.size, matfarm_version=__version__,
                        colour_fits=fits, **_budget_fields(farm.pool))
-    (out / "result.json").write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
+    RunFolder(out).result.write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
     return result
 
 
@@ -236,15 +237,16 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
     named = to_named(graph)
     program33 = None if improved else chosen.result.program_graph
     vl_text, notes = write_program(graph, "vlmaterial", program33)
-    (out / "best.py").write_text(named, encoding="utf-8")
-    (out / "best_vlmaterial.py").write_text(vl_text, encoding="utf-8")
-    (out / "best.jpg").write_bytes(jpeg)
+    files = RunFolder(out)
+    files.best_program.write_text(named, encoding="utf-8")
+    files.best_program_33.write_text(vl_text, encoding="utf-8")
+    files.best_render.write_bytes(jpeg)
     origin = refinement.best_origin if improved else f"candidate:{chosen.record.index}"
     pool.submit(("export", 0), _export_request(named, "matfarm material", f"{origin},"
                                                f" loss {loss:.6g}", settings))
     _, res = await pool.next()
     if res.blend:
-        (out / "best.blend").write_bytes(res.blend)
+        files.best_blend.write_bytes(res.blend)
     selected = chosen.record.loss
     return Best(loss=loss, origin=origin, selected_loss=selected,
                 improvement=(1.0 - loss / selected) if selected else 0.0,
@@ -284,26 +286,25 @@ async def _export_top(out: Path, sampling: Sampling, count: int, pool: RenderPoo
     for _ in ranked:
         (_, index), res = await pool.next()
         if res.blend:
-            (out / "candidates" / f"cand_{index:03d}.blend").write_bytes(res.blend)
+            RunFolder(out).candidate(index, ".blend").write_bytes(res.blend)
 
 
-def _write_candidate(folder: Path, t: Tried) -> None:
+def _write_candidate(files: RunFolder, t: Tried) -> None:
     """One finished candidate's program, render and response (as soon as it finishes)."""
-    stem = folder / f"cand_{t.record.index:03d}"
-    stem.with_suffix(".py").write_text(t.source, encoding="utf-8")
+    i = t.record.index
+    files.candidate(i, ".py").write_text(t.source, encoding="utf-8")
     if t.result.jpeg:
-        stem.with_suffix(".jpg").write_bytes(t.result.jpeg)
+        files.candidate(i, ".jpg").write_bytes(t.result.jpeg)
     if t.response is not None:
-        (folder / f"cand_{t.record.index:03d}_response.txt").write_text(t.response,
-                                                                       encoding="utf-8")
+        files.candidate(i, "_response.txt").write_text(t.response, encoding="utf-8")
 
 
 def _write_candidates(out: Path, sampling: Sampling) -> None:
     """Keep exactly the counted candidates' files (surplus ones rendered past n go)."""
-    folder = out / "candidates"
-    folder.mkdir(exist_ok=True)
-    for path in folder.glob("cand_*"):
-        if int(path.name[5:8]) >= sampling.n:
+    files = RunFolder(out)
+    files.candidates.mkdir(exist_ok=True)
+    for path in files.candidate_files():
+        if candidate_index(path.name) >= sampling.n:
             path.unlink()
     for t in sampling.tried:
-        _write_candidate(folder, t)
+        _write_candidate(files, t)

@@ -318,6 +318,27 @@ def test_download_routes_refuse_traversal(client, token, made, route, ok):
         assert "secret" not in resp.text.replace("secret.txt", "")
 
 
+def test_candidates_past_999_are_listed_in_order_and_served(client, token, made,
+                                                            redis_store):  # noqa: F811
+    """N may be up to 10,000: ``cand_1234.jpg`` is a candidate like ``cand_007.jpg``."""
+    job, _ = made
+    for index in (1234, 999, 1000):
+        resp = client.get(f"/v1/jobs/{job}/artifacts/candidates/cand_{index}.jpg", headers=token)
+        assert _is_json_error(resp, 404)["message"].endswith("(yet)")  # allowed, not there
+    jfolder = redis_store.folder(job)
+    for index in (1234, 999, 1000):
+        (jfolder / "candidates" / f"cand_{index}.jpg").write_bytes(JPEG)
+    (jfolder / "candidates" / "cand_12.jpg").write_bytes(JPEG)  # not a candidate's name
+    listed = client.get(f"/v1/jobs/{job}", headers=token).json()["artifacts"]
+    cand = [n for n in listed if n.startswith("candidates/")]
+    assert cand == ["candidates/cand_000.py", "candidates/cand_999.jpg",
+                    "candidates/cand_1000.jpg", "candidates/cand_1234.jpg"], listed
+    got = client.get(f"/v1/jobs/{job}/artifacts/candidates/cand_1234.jpg", headers=token)
+    assert got.status_code == 200 and got.content == JPEG
+    refused = client.get(f"/v1/jobs/{job}/artifacts/candidates/cand_12.jpg", headers=token)
+    assert _is_json_error(refused, 404)["code"] == "not_found"
+
+
 @pytest.mark.parametrize("bad_id", ["..%2F..%2Fsecret.txt", "%2e%2e", "{id}%00", "{ID}",
                                     "{id}%2F..%2F{id}", "{id}%20", "%00"])
 def test_ids_with_traversal_are_not_found(client, token, made, bad_id):

@@ -53,13 +53,15 @@ def _nodes_of(pool):
     return [ray.get(a.node_id.remote(), timeout=120) for a in pool.actors()]
 
 
-def test_pools_are_placed_by_resources_and_survive_a_node_removed_mid_job(cluster, tmp_path):
+def test_pools_are_placed_by_resources_and_survive_a_node_removed_mid_job(cluster, tmp_path,
+                                                                          library_cache):
     from pathlib import Path
 
     c, render_nodes, info = cluster
     assert info.resources[BLENDER_SLOT] == 3 and info.resources[SCORER_SLOT] == 4
     root = Path(__file__).resolve().parents[2]
-    image, cache = root / EXAMPLE_IMAGE, tmp_path / "cache"
+    # the session's library renders (a cold cache renders all of them first, on this cluster)
+    image, cache = root / EXAMPLE_IMAGE, library_cache
     render_ids = {n.node_id for n in render_nodes}
 
     farm = _farm(cache)
