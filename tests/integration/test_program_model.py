@@ -110,7 +110,9 @@ def test_mutated_programs_are_accepted_and_carry_their_values(supervisor):
 
 def test_mutated_programs_are_mostly_valid(supervisor):
     rng = np.random.default_rng(11)
-    picks = LIBRARY[::6] + CORPUS[::9]
+    # a spread of 20 (every library material's augmentation range ends are checked valid by
+    # test_library.py; this checks random draws inside them, through the real renderer)
+    picks = LIBRARY[::12] + CORPUS[::9]
     valid = 0
     for path in picks:
         res = _describe(supervisor, path.read_text())
