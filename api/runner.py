@@ -40,6 +40,7 @@ from matfarm.cluster.autoscale import (
 from matfarm.errors import MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, failed_items, run_batch
 from matfarm.jobs.budget import RenderBudget
+from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
@@ -220,10 +221,9 @@ class Runner:
         farm = replace(self.make_farm(pool), render_budget_s=self.render_budget_s)
         summary = await run_batch(rec.kind, spec, folder / rec.image, farm, folder / "output",
                                   progress)
-        if isinstance(pool, RenderBudget):
-            summary.update(render_budget_s=pool.seconds, render_used_s=round(pool.used, 3))
-            if summary.get("skipped"):
-                summary["stopped"] = "render_budget"
+        summary.update(budget_report(pool))
+        if summary.get("skipped"):
+            summary["stopped"] = "render_budget"
         failed, total = failed_items(summary)
         ran = total - int(summary.get("skipped", 0))
         why = f"every item failed ({failed})" if ran and failed >= ran else None

@@ -100,3 +100,11 @@ class RenderBudget:
 def exhausted(pool: Any, factor: float = 1.0) -> bool:
     """Whether ``pool`` is a :class:`RenderBudget` that has used ``factor`` x its budget."""
     return isinstance(pool, RenderBudget) and pool.used >= factor * pool.seconds
+
+
+def report(pool: Any) -> dict[str, float]:
+    """``render_budget_s`` and ``render_used_s`` of a :class:`RenderBudget` ({} for another
+    pool): what a result or a summary says of the budget it ran under."""
+    if not isinstance(pool, RenderBudget):
+        return {}
+    return {"render_budget_s": pool.seconds, "render_used_s": round(pool.used, 3)}

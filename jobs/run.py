@@ -25,6 +25,7 @@ from matfarm import __version__
 from matfarm.actors.pool import RenderPool
 from matfarm.errors import InputError
 from matfarm.jobs.budget import RenderBudget
+from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.colour_fit import fit_index
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
@@ -265,10 +266,10 @@ def _export_request(source: str, name: str, about: str,
 
 def _budget_fields(pool: RenderPool) -> dict[str, Any]:
     """``stopped``, ``render_budget_s`` and ``render_used_s`` for a budgeted pool."""
-    if not isinstance(pool, RenderBudget):
+    fields = budget_report(pool)
+    if not fields:
         return {}
-    return {"stopped": "render_budget" if pool.exhausted else None,
-            "render_budget_s": pool.seconds, "render_used_s": round(pool.used, 3)}
+    return {"stopped": "render_budget" if pool.exhausted else None, **fields}
 
 
 async def _export_top(out: Path, sampling: Sampling, count: int, pool: RenderPool,
