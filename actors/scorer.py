@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scorers: one metric and one target image, in this process or as a Ray actor.
 
-Both give ``await losses(jpegs, store=None)`` (lower is closer for every selection metric)
-and ``name`` (the metric that really ran, e.g. ``appearance``). ``store`` names a folder of
-the scorer's machine where the images' descriptors are kept (``scoring.descriptors``): for
-images scored again and again, such as the library's renders.
+Both give ``await losses(jpegs, store=None, size=None)`` (lower is closer for every
+selection metric) and ``name`` (the metric that really ran, e.g. ``appearance``). ``store``
+names a folder of the scorer's machine where the images' descriptors are kept
+(``scoring.descriptors``): for images scored again and again, such as the library's renders.
+``size`` compares against the target reduced to ``size`` px instead (described once, on first
+use): MCMC's cheap renders are scored so, both sides having lost the same detail.
 """
 
 from __future__ import annotations
@@ -14,28 +16,41 @@ import asyncio
 import ray
 
 from matfarm.scoring import Scorer, ScoringConfig
-from matfarm.scoring.images import decode_image
+from matfarm.scoring.images import decode_image, square_resize
 
 
 class LocalScorer:
     """A :class:`~matfarm.scoring.Scorer` run in a thread of this process."""
 
     def __init__(self, metric: str, target_jpeg: bytes, cfg: ScoringConfig | None = None) -> None:
-        self.scorer = Scorer(metric, decode_image(target_jpeg), cfg)
+        self.target, self.cfg = decode_image(target_jpeg), cfg
+        self.scorer = Scorer(metric, self.target, cfg)
         self.name = self.scorer.name
         if self.scorer.metric.higher_is_better:
             raise ValueError(f"{self.name} is a similarity, not a loss: it cannot select")
+        self.sized: dict[int, Scorer] = {}
 
-    def losses_now(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
-        """Losses, computed in the caller's thread (descriptors kept under ``store``)."""
+    def at_size(self, size: int) -> Scorer:
+        """The scorer of the target reduced to ``size`` x ``size`` px."""
+        if size not in self.sized:
+            small = square_resize(self.target[None], size)[0]
+            self.sized[size] = Scorer(self.name, small, self.cfg)
+        return self.sized[size]
+
+    def losses_now(self, jpegs: list[bytes], store: str | None = None,
+                   size: int | None = None) -> list[float]:
+        """Losses, computed in the caller's thread (descriptors kept under ``store``;
+        against the target at ``size`` px when given)."""
         if not jpegs:
             return []
-        kept = self.scorer.store(store) if store else None
-        return list(self.scorer.score_encoded(jpegs, kept).values)
+        scorer = self.scorer if size is None else self.at_size(size)
+        kept = scorer.store(store) if store else None
+        return list(scorer.score_encoded(jpegs, kept).values)
 
-    async def losses(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
+    async def losses(self, jpegs: list[bytes], store: str | None = None,
+                     size: int | None = None) -> list[float]:
         """Losses of the candidates against the target."""
-        return await asyncio.to_thread(self.losses_now, jpegs, store)
+        return await asyncio.to_thread(self.losses_now, jpegs, store, size)
 
 
 @ray.remote(max_restarts=0)
@@ -57,9 +72,10 @@ class ScorerActor:
         """Always True while the process lives."""
         return True
 
-    def losses(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
+    def losses(self, jpegs: list[bytes], store: str | None = None,
+               size: int | None = None) -> list[float]:
         """See :meth:`LocalScorer.losses_now`."""
-        return self.local.losses_now(jpegs, store)
+        return self.local.losses_now(jpegs, store, size)
 
     def shutdown(self) -> None:
         """Nothing to release beyond the process."""
@@ -76,11 +92,12 @@ class RayScorer:
             metric, target_jpeg, cfg)
         self.name = ray.get(self.actor.ready.remote())
 
-    async def losses(self, jpegs: list[bytes], store: str | None = None) -> list[float]:
+    async def losses(self, jpegs: list[bytes], store: str | None = None,
+                     size: int | None = None) -> list[float]:
         """Losses of the candidates against the target."""
         if not jpegs:
             return []
-        return await self.actor.losses.remote(jpegs, store)
+        return await self.actor.losses.remote(jpegs, store, size)
 
     def close(self) -> None:
         """Stop the actor."""

@@ -238,6 +238,7 @@ class Runner:
         brief: dict[str, Any] = {}
         if stage == "mcmc":
             brief = {"mcmc_done": info["done"], "mcmc_total": info["total"],
+                     "mcmc_considered": info.get("considered", info["done"]),
                      "best_loss": info["best_loss"], "start_loss": info["start_loss"]}
         elif stage == "sampling":
             brief = {k: info[k] for k in SAMPLING_KEYS}

@@ -11,6 +11,7 @@ from matfarm.samplers.registry import ModelChoice
 
 RESULT_SCHEMA_VERSION = 1
 SPEC_SCHEMA_VERSION = 1
+MCMC_SCHEMES = ("fast", "paper")
 
 
 class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
@@ -22,7 +23,12 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     k: int = 20
     """Stop after this many valid candidates (the paper's K)."""
     mcmc_iters: int = 200
-    """MCMC budget in rendered proposals (0: no refinement)."""
+    """MCMC budget in full-quality renders of proposals (0: no refinement), in both
+    schemes."""
+    mcmc_scheme: str = "fast"
+    """``fast``: proposals that can change the render, screened on a cheap render before a
+    full one (delayed acceptance, ``jobs.mcmc``); ``paper``: Algorithm 1 with the paper's
+    proposals exactly."""
     mcmc_chains: int = 1
     """Independent chains (C)."""
     mcmc_batch: int = 1
@@ -74,6 +80,8 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
                  (1 <= self.mcmc_chains <= 64, "mcmc_chains must be 1..64"),
                  (1 <= self.mcmc_batch <= 64, "mcmc_batch must be 1..64"),
                  (0.0 <= self.p_acc <= 1.0, "p_acc must be in [0, 1]"),
+                 (self.mcmc_scheme in MCMC_SCHEMES,
+                  f"mcmc_scheme must be one of {list(MCMC_SCHEMES)}"),
                  (self.preset in PRESETS, f"preset must be one of {sorted(PRESETS)}"),
                  (1 <= self.library_top <= 100, "library_top must be 1..100"),
                  (0 <= self.library_cross <= 100, "library_cross must be 0..100"),
@@ -109,10 +117,11 @@ class CandidateRecord(msgspec.Struct, frozen=True, kw_only=True):
 
 
 class Proposal(msgspec.Struct, frozen=True, kw_only=True):
-    """One rendered MCMC proposal."""
+    """One MCMC proposal rendered at full quality."""
 
     index: int
-    """Budget position: ((step * chains) + chain) * batch + slot."""
+    """Position: ((step * chains) + chain) * batch + slot (``fast``: among the proposals
+    considered, screened ones included)."""
     chain: int
     step: int
     slot: int
@@ -126,6 +135,41 @@ class Proposal(msgspec.Struct, frozen=True, kw_only=True):
     current_loss: float
     """The chain's loss after this step's test."""
     render_s: float = 0.0
+    render_changed: bool | None = None
+    """Whether the render differs from the chain's current render (``None``: not known)."""
+    cheap_loss: float | None = None
+    """``fast``: the loss of its cheap render (the screen it passed)."""
+
+
+class Screened(msgspec.Struct, frozen=True, kw_only=True):
+    """A ``fast``-scheme proposal that never got a full render."""
+
+    index: int
+    chain: int
+    step: int
+    slot: int
+    reason: str
+    """``invalid`` (the program failed), ``unchanged`` (the cheap render is the current
+    one's), ``worse`` (its cheap loss is not below the current one's) or ``budget`` (it
+    passed, but the full renders were used up)."""
+    cheap_loss: float | None = None
+    changed: list[str] = []
+
+
+class McmcStats(msgspec.Struct, frozen=True, kw_only=True):
+    """What the MCMC stage spent (``result.json``'s ``mcmc_stats``; its wall time is
+    ``timings.mcmc``)."""
+
+    scheme: str
+    considered: int
+    """Proposals drawn."""
+    full_renders: int
+    """Proposals rendered at full quality (at most ``mcmc_iters``)."""
+    cheap_renders: int
+    """Cheap renders (``fast``: every proposal, plus the start)."""
+    render_changed: int
+    """Full renders that differ from their chain's current render."""
+    accepted: int
 
 
 class Best(msgspec.Struct, frozen=True, kw_only=True):
@@ -178,6 +222,7 @@ class JobResult(msgspec.Struct, frozen=True, kw_only=True):
     selected: int | None
     """Index of the selected candidate (lowest loss), None when none was valid."""
     mcmc: list[Proposal]
+    """The proposals rendered at full quality."""
     best: Best | None
     timings: dict[str, float]
     """Seconds per stage (``library_index``, ``colour_fit``, ``sampling``, ``mcmc``,
@@ -193,3 +238,7 @@ class JobResult(msgspec.Struct, frozen=True, kw_only=True):
     """The per-job render-time budget it ran under (worker seconds; ``None``: none)."""
     render_used_s: float | None = None
     """Worker seconds its renders took, counted against that budget."""
+    mcmc_screened: list[Screened] = []
+    """``fast`` scheme: the proposals screened out on their cheap render."""
+    mcmc_stats: McmcStats | None = None
+    """Counts of the MCMC stage (``None``: no MCMC)."""

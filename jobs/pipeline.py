@@ -8,31 +8,23 @@ on Ray actors (``actors.pool.RayRenderPool``, ``actors.scorer.RayScorer``) and i
 Accounting is sequential although execution is not: results are ordered by sample index,
 ``n`` is the index of the K-th valid candidate + 1 (or the number tried), ``k`` the valid ones
 among them, correctness k/n; surplus in-flight renders are cancelled and discarded. MCMC is
-Algorithm 1 of the paper with C chains and B proposals per chain per step rendered together
-(C = B = 1 is the paper exactly); proposal (chain c, step t, slot b) draws from a generator
-seeded (seed, c, t, b) and each chain's acceptance coin from its own generator, so the result
-depends on the seed only, not on which worker finished first.
+``jobs.mcmc``.
 """
 
 from __future__ import annotations
 
 import logging
-import math
 import time
 import uuid
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import msgspec
-import numpy as np
 
 from matfarm.actors.pool import RenderPool
 from matfarm.jobs.budget import exhausted as budget_spent
-from matfarm.jobs.models import CandidateRecord, JobSpec, Proposal
-from matfarm.materials.graph import MaterialGraph
-from matfarm.materials.mutate import MCMC, MutationError, mutate
-from matfarm.materials.transpile import to_named
+from matfarm.jobs.models import CandidateRecord, JobSpec
 from matfarm.samplers.base import Sampler, SampleRequest
 from matfarm.workers.protocol import RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings
@@ -183,95 +175,3 @@ def _report(tried: Tried, done: dict[int, Tried], spec: JobSpec, progress: Progr
     progress("sampling", {"tried": len(done), "valid": sum(
         t.record.valid for t in done.values()), "n": n, "k": valid, "k_target": spec.k,
         "n_max": spec.n, "candidate": msgspec.to_builtins(tried.record)})
-
-
-@dataclass
-class Chain:
-    """One MCMC chain's state."""
-
-    graph: MaterialGraph
-    loss: float
-    accept_rng: np.random.Generator
-
-
-@dataclass
-class Refinement:
-    """What MCMC produced."""
-
-    proposals: list[Proposal] = field(default_factory=list)
-    best_graph: MaterialGraph | None = None
-    best_loss: float = math.inf
-    best_jpeg: bytes = b""
-    best_origin: str = ""
-    wall_s: float = 0.0
-
-
-async def mcmc_stage(spec: JobSpec, graph: MaterialGraph, loss: float, jpeg: bytes,
-                     pool: RenderPool, scorer: Any, settings: RenderSettings,
-                     progress: Progress = _quiet) -> Refinement:
-    """Refine ``graph`` (loss ``loss``) with ``spec.mcmc_iters`` rendered proposals."""
-    start = time.monotonic()
-    out = Refinement(best_graph=graph, best_loss=loss, best_jpeg=jpeg, best_origin="start")
-    c_n, b_n, budget = spec.mcmc_chains, spec.mcmc_batch, spec.mcmc_iters
-    chains = [Chain(graph, loss, np.random.default_rng([spec.seed, 2, c])) for c in range(c_n)]
-    steps = math.ceil(budget / (c_n * b_n)) if budget else 0
-    for t in range(steps):
-        if budget_spent(pool):
-            log.info("MCMC stopped after %d proposals: the job's render budget is used up",
-                     len(out.proposals))
-            break
-        batch: dict[int, tuple[int, int, MaterialGraph, list[str]]] = {}
-        for c, chain in enumerate(chains):
-            for b in range(b_n):
-                index = (t * c_n + c) * b_n + b
-                if index >= budget:
-                    continue
-                try:
-                    m = mutate(chain.graph, np.random.default_rng([spec.seed, 1, c, t, b]), MCMC)
-                except MutationError as err:
-                    log.warning("MCMC stopped: %s", err)
-                    out.wall_s = time.monotonic() - start
-                    return out
-                batch[index] = (c, b, m.graph, m.changed)
-                pool.submit(("mcmc", index), _request(to_named(m.graph), settings,
-                                                      f"proposal {index}"))
-        results: dict[int, RenderResult] = {}
-        for _ in range(len(batch)):
-            (_, index), res = await pool.next()
-            results[index] = res
-        order = sorted(batch)
-        valid = [i for i in order if results[i].valid]
-        losses = dict(zip(valid, await scorer.losses([results[i].jpeg for i in valid]),
-                          strict=True))
-        first = len(out.proposals)
-        _step(out, chains, t, batch, results, losses, spec.p_acc)
-        progress("mcmc", {"done": len(out.proposals), "total": budget,
-                          "best_loss": out.best_loss, "start_loss": loss,
-                          "proposals": msgspec.to_builtins(out.proposals[first:])})
-    out.wall_s = time.monotonic() - start
-    return out
-
-
-def _step(out: Refinement, chains: list[Chain], t: int, batch: dict, results: dict,
-          losses: dict[int, float], p_acc: float) -> None:
-    """Acceptance test of every chain for step ``t``; records the proposals."""
-    for c, chain in enumerate(chains):
-        mine = [i for i in sorted(batch) if batch[i][0] == c]
-        if not mine:
-            continue
-        scored = [i for i in mine if i in losses]
-        chosen = min(scored, key=lambda i: (losses[i], i)) if scored else None
-        u = chain.accept_rng.uniform()
-        accepted = chosen is not None and (losses[chosen] < chain.loss or u < p_acc)
-        if accepted:
-            chain.graph, chain.loss = batch[chosen][2], losses[chosen]
-            if chain.loss < out.best_loss:
-                out.best_graph, out.best_loss = chain.graph, chain.loss
-                out.best_jpeg, out.best_origin = results[chosen].jpeg, f"mcmc:{chosen}"
-        for i in mine:
-            out.proposals.append(Proposal(
-                index=i, chain=c, step=t, slot=batch[i][1], valid=results[i].valid,
-                loss=losses.get(i), changed=batch[i][3], chosen=i == chosen,
-                accepted=accepted and i == chosen, current_loss=chain.loss,
-                render_s=results[i].render_s))
-

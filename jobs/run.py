@@ -28,15 +28,14 @@ from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.colour_fit import fit_index
 from matfarm.jobs.library_index import build_index
+from matfarm.jobs.mcmc import AtSize, Refinement, mcmc_stage
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
 from matfarm.jobs.outputs import RunFolder, candidate_index
 from matfarm.jobs.pipeline import (
     Progress,
-    Refinement,
     Sampling,
     Tried,
     _quiet,
-    mcmc_stage,
     sample_stage,
 )
 from matfarm.materials.transpile import to_named, write_program
@@ -207,9 +206,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
     if sampling.selected is not None:
         chosen = sampling.tried[sampling.selected]
         if spec.mcmc_iters:
-            refinement = await mcmc_stage(spec, chosen.result.graph, chosen.record.loss,
-                                          chosen.result.jpeg, farm.pool, scorer, settings,
-                                          progress)
+            refinement = await _refine(spec, chosen, farm, scorer, settings, progress)
             timings["mcmc"] = refinement.wall_s
         t0 = time.monotonic()
         best = await _write_best(out, chosen, refinement, farm.pool, settings)
@@ -224,9 +221,19 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
                        candidates=[t.record for t in sampling.tried],
                        selected=sampling.selected, mcmc=refinement.proposals, best=best,
                        timings=timings, workers=farm.pool.size, matfarm_version=__version__,
-                       colour_fits=fits, **_budget_fields(farm.pool))
+                       colour_fits=fits, mcmc_screened=refinement.screened,
+                       mcmc_stats=refinement.stats() if spec.mcmc_iters and best else None,
+                       **_budget_fields(farm.pool))
     RunFolder(out).result.write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
     return result
+
+
+async def _refine(spec: JobSpec, chosen: Tried, farm: Farm, scorer: Any,
+                  settings: RenderSettings, progress: Progress) -> Refinement:
+    """MCMC from the selected candidate (the ``fast`` scheme's cheap renders scored by the
+    same scorer against the input at the cheap size)."""
+    return await mcmc_stage(spec, chosen.result.graph, chosen.record.loss, chosen.result.jpeg,
+                            farm.pool, scorer, settings, progress, AtSize(scorer))
 
 
 async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: RenderPool,

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from matfarm.errors import InputError
+from matfarm.materials import relevance
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.params import Param, apply, parameter_space, same_value
 
@@ -62,13 +63,28 @@ class MutationMode:
     subset_fraction: float | None = None
     """Fraction of the mutable parameters perturbed per step (MCMC)."""
     subset_min: int = 2
+    relevant_only: bool = False
+    """Draw only parameters that can change the render (``materials.relevance``), steps
+    scaled to the parameter's range, and redraw a proposal that changes nothing."""
 
 
 AUG = MutationMode("aug", ratio=0.25, color_ratio=0.5, min_amount=0.05, discrete_prob=0.25,
                    default_prob=0.2, random_hue=True, token_budget=TOKEN_BUDGET)
 MCMC = MutationMode("mcmc", ratio=0.2, color_ratio=0.2, min_amount=0.05, discrete_prob=0.2,
                     default_prob=1.0, subset_fraction=0.1)
-MODES = {"aug": AUG, "mcmc": MCMC}
+MCMC_FAST = MutationMode("mcmc-fast", ratio=0.2, color_ratio=0.2, min_amount=0.05,
+                         discrete_prob=0.2, default_prob=1.0, subset_fraction=0.1,
+                         relevant_only=True)
+AUG_RELEVANT = MutationMode("aug-relevant", ratio=0.25, color_ratio=0.5, min_amount=0.05,
+                            discrete_prob=0.25, default_prob=0.2, random_hue=True,
+                            token_budget=TOKEN_BUDGET, relevant_only=True)
+MODES = {"aug": AUG, "mcmc": MCMC, "mcmc-fast": MCMC_FAST, "aug-relevant": AUG_RELEVANT}
+SMALL_SPAN = 20.0
+"""Ranges at most this wide get steps of at least ``SMALL_STEP`` of their width
+(relevant-only modes)."""
+SMALL_STEP = 0.05
+REDRAWS = 8
+"""Relevant-only modes: draws tried before a proposal that changes nothing is given up."""
 
 
 class MutationError(InputError):
@@ -88,9 +104,24 @@ class Mutation:
     """Parameters put back to their defaults to fit the token budget."""
 
 
-def _numeric(rng: np.random.Generator, value: float, lo: float, hi: float,
-             mode: MutationMode) -> float:
+def _width(value: float, lo: float, hi: float, mode: MutationMode, integer: bool) -> float:
+    """Half-width of a numeric step. Relevant-only modes scale it to the range too: at least
+    ``SMALL_STEP`` of a narrow range, at most a quarter of a bounded one, and at least 1 for
+    an integer (a smaller step rounds back to the same value)."""
     w = max(abs(value) * mode.ratio, mode.min_amount)
+    if not mode.relevant_only:
+        return w
+    span = hi - lo
+    if 0.0 < span <= SMALL_SPAN:
+        w = max(w, SMALL_STEP * span)
+    if math.isfinite(span) and span > 0.0:
+        w = min(w, 0.25 * span)
+    return max(w, 1.0) if integer else w
+
+
+def _numeric(rng: np.random.Generator, value: float, lo: float, hi: float,
+             mode: MutationMode, integer: bool = False) -> float:
+    w = _width(value, lo, hi, mode, integer)
     return float(min(max(rng.uniform(value - w, value + w), lo), hi))
 
 
@@ -138,8 +169,10 @@ def _color(rng: np.random.Generator, value: list[float], mode: MutationMode) -> 
     return rgb + list(value[3:])
 
 
-def draw(param: Param, rng: np.random.Generator, mode: MutationMode) -> Any:
-    """A new value for ``param`` (possibly the same one, for discrete draws)."""
+def draw(param: Param, rng: np.random.Generator, mode: MutationMode,
+         bounds: tuple[float, float] | None = None) -> Any:
+    """A new value for ``param`` (possibly the same one, for discrete draws), within
+    ``bounds`` when given (else the parameter's range)."""
     value = param.value
     if param.type in ("enum", "bool"):
         choices = list(param.items) if param.type == "enum" else [False, True]
@@ -147,24 +180,28 @@ def draw(param: Param, rng: np.random.Generator, mode: MutationMode) -> Any:
         return pick if rng.uniform() < mode.discrete_prob else value
     if param.type == "color":
         return _color(rng, value, mode)
-    lo, hi = param.range if param.range is not None else (-math.inf, math.inf)
+    rng_range = bounds or param.range
+    lo, hi = rng_range if rng_range is not None else (-math.inf, math.inf)
     if param.type in ("vector", "point"):
         return [_numeric(rng, float(v), lo, hi, mode) for v in value]
     if param.type == "int":
-        x = _numeric(rng, float(value), lo, hi, mode)
+        x = _numeric(rng, float(value), lo, hi, mode, integer=True)
         return int(min(max(math.floor(x + 0.5), lo), hi))
     return _numeric(rng, float(value), lo, hi, mode)
 
 
-def mutable(graph: MaterialGraph) -> list[Param]:
-    """The parameters a mutation may touch."""
+def mutable(graph: MaterialGraph, mode: MutationMode | None = None) -> list[Param]:
+    """The parameters a mutation may touch (in a relevant-only mode: those that can change
+    the render)."""
+    if mode is not None and mode.relevant_only:
+        return relevance.relevant(graph)
     return [p for p in parameter_space(graph) if p.mutable]
 
 
 def mcmc_subset(graph: MaterialGraph, rng: np.random.Generator,
                 mode: MutationMode = MCMC) -> list[str]:
     """One step's parameter ids: ``max(round(fraction * M), min)`` of M, without replacement."""
-    ids = [p.id for p in mutable(graph)]
+    ids = [p.id for p in mutable(graph, mode)]
     if not ids:
         raise MutationError("the material has no mutable parameters")
     k = max(int((mode.subset_fraction or 0.1) * len(ids) + 0.5), mode.subset_min)
@@ -185,26 +222,36 @@ def mutate(graph: MaterialGraph, rng: np.random.Generator, mode: MutationMode | 
     reset to their defaults, in a random order, until it is.
     """
     mode = MODES[mode] if isinstance(mode, str) else mode
+    for _ in range(REDRAWS if mode.relevant_only else 1):
+        out = _mutate_once(graph, rng, mode, only, keep)
+        if out.changed:
+            break
+    if fits is not None and not fits(out.graph):
+        _fit(out, graph, rng, fits)
+    return out
+
+
+def _mutate_once(graph: MaterialGraph, rng: np.random.Generator, mode: MutationMode,
+                 only: Sequence[str] | None, keep: Collection[str]) -> Mutation:
     if only is None and mode.subset_fraction is not None:
         only = mcmc_subset(graph, rng, mode)
     wanted = None if only is None else set(only)
+    types = relevance.node_types(graph) if mode.relevant_only else {}
     values, drawn, changed = {}, [], []
-    for p in mutable(graph):
+    for p in mutable(graph, mode):
         if (wanted is not None and p.id not in wanted) or p.id in keep:
             continue
         if wanted is None:
             gate = mode.default_prob if p.at_default else mode.perturb_prob
             if rng.uniform() >= gate:
                 continue
-        new = draw(p, rng, mode)
+        bounds = relevance.valid_range(types[p.node], p) if mode.relevant_only else None
+        new = draw(p, rng, mode, bounds)
         drawn.append(p.id)
         if not same_value(new, p.value):
             values[p.id] = new
             changed.append(p.id)
-    out = Mutation(apply(graph, values), drawn, changed)
-    if fits is not None and not fits(out.graph):
-        _fit(out, graph, rng, fits)
-    return out
+    return Mutation(apply(graph, values), drawn, changed)
 
 
 def _fit(out: Mutation, original: MaterialGraph, rng: np.random.Generator,

@@ -5,8 +5,9 @@ The paper's nearest-neighbour baseline with parameter augmentation, for machines
 It needs a :class:`LibraryIndex`: every shipped material's graph and a render, with its loss
 against the input under the job's selection metric (``jobs.library_index`` builds it on the
 render pool, cached by content hash). Candidates, in order: the ``top`` best matches, then
-augmentation-mode variants of them in turn (variant i of material j drawn with the generator
-seeded ``(seed, i)``), written as ``named`` programs. Where the job fitted the best matches'
+augmentation-mode variants of them in turn (``aug-relevant``: augmentation's rates on the
+parameters that can change the render, so no variant renders as its material; variant i of
+material j drawn with the generator seeded ``(seed, i)``), written as ``named`` programs. Where the job fitted the best matches'
 colours to the input (``jobs.colour_fit``), the entries carry the fitted graphs, their origin
 reads ``library:<key>+colour``, and variants leave the fitted colours as they are. Every
 ``cross_every``-th variant (default 3; 0: none) is a structural one instead
@@ -25,7 +26,7 @@ import numpy as np
 
 from matfarm.materials.crossover import cross
 from matfarm.materials.graph import MaterialGraph
-from matfarm.materials.mutate import AUG, mutate
+from matfarm.materials.mutate import AUG_RELEVANT, mutate
 from matfarm.materials.transpile import to_named
 from matfarm.samplers.base import Candidate, SampleRequest
 
@@ -84,7 +85,7 @@ class LibrarySampler:
             made = self._cross(entry, best, rng, seed, i)
             if made is not None:
                 return made
-        m = mutate(entry.graph, rng, AUG, keep=entry.fitted)
+        m = mutate(entry.graph, rng, AUG_RELEVANT, keep=entry.fitted)
         return Candidate(index=i, source=to_named(m.graph),
                          origin=f"aug:{entry.label}#{seed}.{i}")
 

@@ -15,8 +15,8 @@ const TOKEN_KEY = "matfarm.token";
 const TERMINAL = new Set(["done", "failed", "cancelled"]);
 const DOWNLOADS = ["best.py", "best_vlmaterial.py", "best.blend", "best.jpg", "result.json"];
 const CLUSTER_REFRESH_MS = 4000;
-const SPEC_SHOWN = ["n", "k", "mcmc_iters", "mcmc_chains", "mcmc_batch", "sampler", "model",
-  "preset", "metric", "seed"];
+const SPEC_SHOWN = ["n", "k", "mcmc_iters", "mcmc_scheme", "mcmc_chains", "mcmc_batch",
+  "sampler", "model", "preset", "metric", "seed"];
 
 // ---------------------------------------------------------------------------------------------
 // Small helpers
@@ -258,6 +258,7 @@ const SPEC_FIELDS = [
   ["mcmc_iters", "MCMC iterations", "number", 200],
   ["mcmc_chains", "Chains", "number", 1],
   ["mcmc_batch", "Batch", "number", 1],
+  ["mcmc_scheme", "MCMC scheme", "select", ["fast", "paper"]],
   ["preset", "Render preset", "select", ["default", "draft", "quality", "gpu", "eevee"]],
   ["metric", "Metric", "select",
     ["auto", "appearance", "texture-swd", "style", "swd", "swd-vgg19", "swd-pyramid", "clip"]],
@@ -468,7 +469,8 @@ class JobView {
       if (data.candidate) this.addCandidate(data.candidate);
     }
     if (type === "mcmc") {
-      this.stage.textContent = "mcmc";
+      const considered = data.considered ?? data.done;
+      this.stage.textContent = `mcmc: ${data.done} rendered of ${considered} considered`;
       this.bars.mcmc.set(data.done, data.total);
       if (data.start_loss !== undefined) this.startLoss = data.start_loss;
       (data.proposals || []).forEach((p) => this.proposals.set(p.index, p));

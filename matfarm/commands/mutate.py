@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""``matfarm mutate PROGRAM.py --mode aug|mcmc --seed S [--count C] --out DIR``.
+"""``matfarm mutate PROGRAM.py --mode MODE --seed S [--count C] --out DIR``.
+
+Modes: ``aug``, ``mcmc`` (the paper's), ``aug-relevant``, ``mcmc-fast`` (relevant parameters
+only, docs/mcmc.md).
 
 Writes C perturbed versions of a material (REFERENCE 4): ``aug`` is VLMaterial's data-set
 augmentation (+-25 %, random hue, defaults drawn with probability 0.2, the 2,048-token
@@ -28,7 +31,8 @@ def add_parser(sub: Any, name: str) -> None:
     p = sub.add_parser(name, help="write perturbed versions of a material",
                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("program", type=Path, metavar="PROGRAM.py|IN.blend")
-    p.add_argument("--mode", choices=("aug", "mcmc"), required=True)
+    p.add_argument("--mode", choices=("aug", "mcmc", "aug-relevant", "mcmc-fast"),
+                   required=True)
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--count", type=int, default=1)
     p.add_argument("--out", type=Path, required=True, metavar="DIR")

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from matfarm.errors import MatfarmError
+from matfarm.jobs.models import MCMC_SCHEMES
 from matfarm.samplers.registry import SAMPLERS
 
 
@@ -40,6 +41,9 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--mcmc-batch", type=int, default=1,
                    help="proposals per chain per step, rendered in parallel (B)")
     p.add_argument("--p-acc", type=float, default=0.05, help="accept-anyway probability")
+    p.add_argument("--mcmc-scheme", choices=MCMC_SCHEMES, default="fast",
+                   help="fast: proposals that can change the render, screened on a cheap"
+                        " render (delayed acceptance); paper: Algorithm 1 exactly")
     p.add_argument("--sampler", default="library", choices=SAMPLERS,
                    help="library (embedded), hf (transformers), vllm (GPU), openai (endpoint)")
     p.add_argument("--model", default=None, metavar="PATH",
@@ -111,8 +115,8 @@ class Bars:
                     f"{info['k_target']} valid, {info['tried']}/{info['n_max']} tried")
         else:
             line = (f"mcmc     [{self._bar(info['done'], info['total'])}] {info['done']}/"
-                    f"{info['total']} proposals, loss {info['start_loss']:.4g} ->"
-                    f" {info['best_loss']:.4g}")
+                    f"{info['total']} rendered ({info.get('considered', info['done'])}"
+                    f" considered), loss {info['start_loss']:.4g} -> {info['best_loss']:.4g}")
         self.show(line, line.split("[")[0] != self.last.split("[")[0], 5.0)
 
     def show(self, line: str, new: bool, every_s: float) -> None:
@@ -134,6 +138,14 @@ class Bars:
             self.last = ""
 
 
+def _mcmc_line(result: Any) -> str:
+    stats = result.mcmc_stats
+    if stats is None:
+        return str(len(result.mcmc))
+    return (f"{stats.full_renders} rendered of {stats.considered} considered ({stats.scheme}),"
+            f" {stats.render_changed} changed the render, {stats.accepted} accepted")
+
+
 def _summary(result: Any, out: Path) -> str:
     best = result.best
     rows = [("metric", result.metric), ("tried (n)", str(result.n)),
@@ -142,7 +154,7 @@ def _summary(result: Any, out: Path) -> str:
              else "none valid")]
     if best is not None:
         rows += [("selected loss", f"{best.selected_loss:.6g}"),
-                 ("MCMC proposals", str(len(result.mcmc))),
+                 ("MCMC proposals", _mcmc_line(result)),
                  ("best loss", f"{best.loss:.6g} ({best.origin})"),
                  ("improvement", f"{100 * best.improvement:.1f} %")]
     rows += [(f"time: {k}", f"{v:.1f} s") for k, v in result.timings.items()
@@ -200,7 +212,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.mcmc_iters,
                        mcmc_chains=args.mcmc_chains, mcmc_batch=args.mcmc_batch,
-                       p_acc=args.p_acc, sampler=args.sampler, metric=args.metric,
+                       p_acc=args.p_acc, mcmc_scheme=args.mcmc_scheme,
+                       sampler=args.sampler, metric=args.metric,
                        preset=args.preset, seed=args.seed, library_top=args.library_top,
                        colour_fit=args.colour_fit, library_cross=args.library_cross,
                        export_top=args.export_top, model=args.model, adapter=args.adapter,

@@ -88,7 +88,12 @@ def test_end_to_end_on_ray(reference):
     assert doc["schema_version"] == 1 and doc["metric"] == "appearance"
     assert 1 <= result.n <= SPEC.n and result.k <= SPEC.k
     assert result.correctness == pytest.approx(result.k / result.n)
-    assert len(result.mcmc) == SPEC.mcmc_iters
+    stats = result.mcmc_stats
+    assert stats.scheme == "fast" and 1 <= stats.full_renders == len(result.mcmc) <= 4
+    assert stats.considered == len(result.mcmc) + len(result.mcmc_screened)
+    assert stats.cheap_renders == stats.considered + 1
+    # every fully rendered proposal changed the picture (no-ops never reach a full render)
+    assert all(p.render_changed for p in result.mcmc if p.valid)
     assert result.best is not None and result.best.loss <= result.best.selected_loss
     for name in ("best.py", "best_vlmaterial.py", "best.jpg", "best.blend", "input.jpg"):
         assert (tmp_path / name).stat().st_size > 0, name
@@ -106,6 +111,19 @@ def test_end_to_end_on_ray(reference):
         expected = (f"library:{keys[c.index]}+colour" if c.index < 5
                     else f"aug:{keys[(c.index - 5) % 5]}+colour#{SPEC.seed}.{c.index}")
         assert c.origin == expected
+
+
+def test_the_paper_scheme_renders_every_proposal_at_full_quality(ray_cluster, image, cache,
+                                                                 tmp_path):
+    spec = msgspec.structs.replace(SPEC, n=3, k=1, mcmc_scheme="paper")
+    result, doc = _run(_ray_farm(2, cache), image, tmp_path, spec)
+    assert [p.index for p in result.mcmc] == list(range(spec.mcmc_iters))
+    assert not result.mcmc_screened and all(p.cheap_loss is None for p in result.mcmc)
+    stats = result.mcmc_stats
+    assert (stats.scheme, stats.considered, stats.full_renders, stats.cheap_renders) == \
+        ("paper", 4, 4, 0)
+    assert stats.render_changed == sum(bool(p.render_changed) for p in result.mcmc)
+    assert doc["spec"]["mcmc_scheme"] == "paper"
 
 
 def test_same_seed_same_result_with_one_worker(reference, image, cache, tmp_path):

@@ -78,7 +78,9 @@ def test_a_job_end_to_end_through_the_api(service):
     assert kinds[0] == "state" and events[-1]["data"]["state"] == "done"
     sampled = [e["data"]["candidate"] for e in events if e["event"] == "sampling"]
     assert {c["index"] for c in sampled} >= set(range(result["n"]))
-    assert sum(len(e["data"]["proposals"]) for e in events if e["event"] == "mcmc") == 4
+    rendered = sum(len(e["data"]["proposals"]) for e in events if e["event"] == "mcmc")
+    assert rendered == len(result["mcmc"]) == result["mcmc_stats"]["full_renders"]
+    assert 1 <= rendered <= 4
     later = _events(service, token, job["id"], headers={"Last-Event-ID": events[-3]["id"]})
     assert [e["id"] for e in later] == [e["id"] for e in events[-2:]]
     listed = service.request("GET", "/v1/jobs?state=done&limit=1", token).json()
@@ -243,7 +245,9 @@ def test_redis_restarted_mid_job_loses_nothing(service):
     assert service.request("GET", "/v1/me", token).status_code == 200  # tokens survived
     events = _events(service, token, job_id)
     assert events[0]["data"]["state"] == "queued" and events[-1]["data"]["state"] == "done"
-    assert len([e for e in events if e["event"] == "mcmc"]) == 8
+    # one mcmc event per step (C = B = 1: one proposal considered per step), none lost
+    steps = [e["data"]["considered"] for e in events if e["event"] == "mcmc"]
+    assert steps == list(range(1, len(steps) + 1)) and steps, steps
 
 
 def test_cli_submit_status_and_token(service, tmp_path):

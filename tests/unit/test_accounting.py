@@ -12,8 +12,9 @@ import random
 
 import pytest
 
+from matfarm.jobs.mcmc import mcmc_stage
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.pipeline import mcmc_stage, sample_stage
+from matfarm.jobs.pipeline import sample_stage
 from matfarm.materials.graph import GraphLink, GraphNode, MaterialGraph
 from matfarm.samplers.base import Candidate, SampleRequest
 from matfarm.workers.protocol import RenderResult
@@ -143,7 +144,8 @@ def _mcmc_graph():
 
 @pytest.mark.parametrize(("p_acc", "chains", "batch"), [(0.05, 1, 1), (1.0, 1, 1), (0.5, 2, 3)])
 def test_mcmc_never_returns_worse_than_its_start(p_acc, chains, batch):
-    spec = JobSpec(mcmc_iters=30, mcmc_chains=chains, mcmc_batch=batch, p_acc=p_acc, seed=3)
+    spec = JobSpec(mcmc_iters=30, mcmc_chains=chains, mcmc_batch=batch, p_acc=p_acc, seed=3,
+                   mcmc_scheme="paper")
     start = 0.4
     out = asyncio.run(mcmc_stage(spec, _mcmc_graph(), start, b"", RandomLossPool(1),
                                  SourceScorer(), RenderSettings()))
@@ -153,3 +155,28 @@ def test_mcmc_never_returns_worse_than_its_start(p_acc, chains, batch):
     if p_acc == 1.0:  # every chosen proposal is accepted, worse or not
         assert all(p.accepted for p in out.proposals if p.chosen)
     assert sorted(p.index for p in out.proposals) == list(range(30))
+
+
+@pytest.mark.parametrize(("p_acc", "chains", "batch"), [(0.05, 1, 1), (1.0, 1, 1), (0.5, 2, 3)])
+def test_fast_mcmc_spends_at_most_its_full_renders(p_acc, chains, batch):
+    spec = JobSpec(mcmc_iters=30, mcmc_chains=chains, mcmc_batch=batch, p_acc=p_acc, seed=3,
+                   mcmc_scheme="fast")
+    start = 0.4
+    pool = RandomLossPool(1)
+    out = asyncio.run(mcmc_stage(spec, _mcmc_graph(), start, b"", pool, SourceScorer(),
+                                 RenderSettings()))
+    considered = len(out.proposals) + len(out.screened)
+    assert len(out.proposals) <= 30
+    assert considered <= 10 * 30
+    # the loop ends on one of its two budgets (a step may overshoot the second by a batch)
+    assert len(out.proposals) == 30 or considered >= 10 * 30
+    assert sorted([p.index for p in out.proposals] + [s.index for s in out.screened]) \
+        == list(range(considered))
+    assert out.cheap_renders == considered + 1 == pool.submitted - len(out.proposals)
+    assert out.best_loss <= start
+    assert out.best_loss == min([start] + [p.loss for p in out.proposals if p.accepted])
+    if p_acc == 1.0:  # the coin accepts every step: only failures and no-ops are screened
+        assert not [s for s in out.screened if s.reason == "worse"]
+        assert all(p.accepted for p in out.proposals if p.chosen)
+    stats = out.stats()
+    assert (stats.considered, stats.full_renders) == (considered, len(out.proposals))
