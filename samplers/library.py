@@ -8,12 +8,12 @@ render pool, cached by content hash). Candidates, in order: the ``top`` best mat
 augmentation-mode variants of them in turn (``aug-relevant``: augmentation's rates on the
 parameters that can change the render, so no variant renders as its material; variant i of
 material j drawn with the generator seeded ``(seed, i)``), written as ``named`` programs.
-Where the job fitted the best matches' colours to the input (``jobs.colour_fit``), the entries
-carry the fitted graphs, their origin reads ``library:<key>+colour``, and variants leave the
-fitted colours as they are. Every ``cross_every``-th variant (default 3; 0: none) is a
-structural one instead (``materials.crossover``): the material recombined with another of the best, its origin
-``cross:<a>+<b>#<seed>.<i>``; where no operation applies to the pair, it is an augmentation
-variant as usual.
+Where the job fitted the best matches' colours to the input (``jobs.colour_fit``), the
+entries carry the fitted graphs, their origin reads ``library:<key>+colour``, and variants
+leave the fitted colours as they are. Every ``cross_every``-th variant (default 3; 0: none)
+is a structural one instead (``materials.crossover``): the material recombined with another
+of the best, its origin ``cross:<a>+<b>#<seed>.<i>``; where no operation applies to the pair,
+it is an augmentation variant as usual.
 """
 
 from __future__ import annotations
