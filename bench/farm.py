@@ -63,8 +63,8 @@ FRESH = textwrap.dedent("""
     import bpy
     from matfarm.workers import studio
     from matfarm.workers.execute import detect_dialect, execute_program
-    samples, threads, src, out = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
-    settings = studio.RenderSettings(samples=samples, threads=threads)
+    settings = studio.RenderSettings(**json.loads(sys.argv[1]))
+    src, out = sys.argv[2], sys.argv[3]
     scene = studio.build_studio_scene(bpy, settings)
     mat = bpy.data.materials.new("Material")
     mat.node_tree.nodes.clear()
@@ -83,8 +83,8 @@ def _launch(source: str, settings: RenderSettings, render: bool) -> bytes:
         script, prog, out = Path(tmp) / "fresh.py", Path(tmp) / "p.py", Path(tmp) / "r.jpg"
         script.write_text(FRESH)
         prog.write_text(source)
-        subprocess.run([sys.executable, str(script), str(settings.samples),
-                        str(settings.threads), str(prog), str(out) if render else "-"],
+        subprocess.run([sys.executable, str(script), json.dumps(settings.to_dict()),
+                        str(prog), str(out) if render else "-"],
                        capture_output=True, check=False, timeout=settings.timeout_s + 60)
         return out.read_bytes() if render and out.exists() else b""
 

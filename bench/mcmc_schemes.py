@@ -19,7 +19,11 @@ time matfarm needs to reach the paper's final loss (sampling + MCMC, end to end)
 matfarm has at the paper's wall time; the ratio paper wall / matfarm time-to-equal-loss (the
 goal: >= 3). Rows go to stdout as JSON lines.
 
-    .venv/bin/python bench/mcmc_schemes.py PHOTO... [--iters 200] [--n 50] [--k 20]
+    .venv/bin/python bench/mcmc_schemes.py PHOTO... [--iters 200] [--n 50] [--k 20] \
+        [--preset default|gpu]
+
+On a GPU render node (``--preset gpu``: Cycles on OptiX) both arms render on the GPU; there the
+launches are a larger share of a render and the ratio should be higher.
 """
 
 from __future__ import annotations
@@ -48,7 +52,7 @@ from matfarm.jobs.pipeline import sample_stage  # noqa: E402
 from matfarm.jobs.run import choose_metric, prepare_input  # noqa: E402
 from matfarm.samplers.base import SampleRequest  # noqa: E402
 from matfarm.samplers.library import LibrarySampler  # noqa: E402
-from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.studio import PRESETS, RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
 
 
@@ -176,10 +180,12 @@ def main() -> None:
     ap.add_argument("--k", type=int, default=20)
     ap.add_argument("--metric", default="auto")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--preset", default="default", choices=sorted(PRESETS),
+                    help="render preset of both arms (gpu: on a GPU render node)")
     args = ap.parse_args()
     cpus = os.cpu_count() or 1
     connect(ClusterSettings(num_cpus=cpus, render_slots=cpus))
-    settings = RenderSettings()
+    settings = PRESETS[args.preset]
     cache = Path(tempfile.gettempdir()) / "matfarm-bench-cache"
     for photo in args.photos:
         _photo(photo, args, settings, cache)
