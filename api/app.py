@@ -74,8 +74,9 @@ class ApiSettings:
     """That window (seconds), opened by the address's first unknown token."""
 
 
-class ApiError(Exception):
-    """An error with its HTTP status and code, sent as JSON."""
+class ApiError(MatfarmError):
+    """An error with its HTTP status and code, sent as JSON (its own handler, found before
+    the one for every other :class:`MatfarmError`)."""
 
     def __init__(self, status: int, code: str, message: str,
                  headers: dict[str, str] | None = None) -> None:

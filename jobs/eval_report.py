@@ -166,7 +166,8 @@ def _markdown(spec: Any, rows: list[dict[str, Any]], columns: list[str],
         s = c.spec
         lines.append(f"- **{c.name}**: sampler {s.sampler}{f' ({s.model})' if s.model else ''},"
                      f" N={s.n}, K={s.k}, MCMC {s.mcmc_iters} full renders ({s.mcmc_scheme},"
-                     f" C={s.mcmc_chains}, B={s.mcmc_batch}), metric {s.metric}, preset {s.preset}, seed {s.seed}")
+                     f" C={s.mcmc_chains}, B={s.mcmc_batch}), metric {s.metric},"
+                     f" preset {s.preset}, seed {s.seed}")
     if failed:
         lines += ["", "## Failures", ""]
         lines += [f"- {f['item']}: {f['error']}" for f in sorted(failed, key=lambda f: f["item"])]

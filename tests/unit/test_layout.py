@@ -111,3 +111,19 @@ def test_ruff_is_clean():
     out = subprocess.run([ruff, "check", *PACKAGES, "bench", "tests", "blender_extension"],
                          cwd=ROOT, capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+BUILTIN_ERRORS = {"Exception", "BaseException", "RuntimeError", "ValueError", "OSError",
+                  "KeyError", "TypeError", "LookupError"}
+
+
+def test_errors_raised_on_purpose_derive_from_matfarm_error():
+    """Only ``MatfarmError`` itself subclasses a built-in exception: every other error class
+    of the package derives from it, so one handler (the CLI's, the API's) catches them all."""
+    for path, tree in _sources():
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.ClassDef):
+                continue
+            bases = {b.id for b in node.bases if isinstance(b, ast.Name)}
+            if bases & BUILTIN_ERRORS:
+                assert node.name == "MatfarmError", f"{path}:{node.lineno} {node.name}"
