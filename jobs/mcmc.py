@@ -7,11 +7,12 @@ chain's acceptance coin from its own generator, so the result depends on the see
 which worker finished first. ``mcmc_iters`` is the number of full-quality renders MCMC may
 spend, in both schemes.
 
-``paper`` (``--mcmc-scheme paper``): Algorithm 1 with the paper's proposals exactly (REFERENCE
+``paper`` (the default): Algorithm 1 with the paper's proposals exactly (REFERENCE
 4.6; C = B = 1 is the paper): every proposal is rendered at full quality, the best of a
 chain's batch is accepted when its loss is below the chain's or when the coin ``u < p_acc``.
 
-``fast`` (the default):
+``fast`` (``--mcmc-scheme fast``; not the default: on the one photo measured it did not reach
+the paper's final loss, BENCHMARKS.md "MCMC schemes"):
 
 1. *Proposals that matter* (``materials.mutate.MCMC_FAST``): only parameters that can change
    the render are drawn (``materials.relevance``), steps are scaled to the parameter's range,

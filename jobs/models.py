@@ -25,10 +25,11 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     mcmc_iters: int = 200
     """MCMC budget in full-quality renders of proposals (0: no refinement), in both
     schemes."""
-    mcmc_scheme: str = "fast"
-    """``fast``: proposals that can change the render, screened on a cheap render before a
-    full one (delayed acceptance, ``jobs.mcmc``); ``paper``: Algorithm 1 with the paper's
-    proposals exactly."""
+    mcmc_scheme: str = "paper"
+    """``paper``: Algorithm 1 with the paper's proposals exactly; ``fast``: proposals that can
+    change the render, screened on a cheap render before a full one (delayed acceptance,
+    ``jobs.mcmc``). ``paper`` stays the default until ``fast`` matches its final loss on the
+    shared photos (BENCHMARKS.md, "MCMC schemes")."""
     mcmc_chains: int = 1
     """Independent chains (C)."""
     mcmc_batch: int = 1

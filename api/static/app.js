@@ -258,7 +258,7 @@ const SPEC_FIELDS = [
   ["mcmc_iters", "MCMC iterations", "number", 200],
   ["mcmc_chains", "Chains", "number", 1],
   ["mcmc_batch", "Batch", "number", 1],
-  ["mcmc_scheme", "MCMC scheme", "select", ["fast", "paper"]],
+  ["mcmc_scheme", "MCMC scheme", "select", ["paper", "fast"]],
   ["preset", "Render preset", "select", ["default", "draft", "quality", "gpu", "eevee"]],
   ["metric", "Metric", "select",
     ["auto", "appearance", "texture-swd", "style", "swd", "swd-vgg19", "swd-pyramid", "clip"]],

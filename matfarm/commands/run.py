@@ -41,9 +41,9 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--mcmc-batch", type=int, default=1,
                    help="proposals per chain per step, rendered in parallel (B)")
     p.add_argument("--p-acc", type=float, default=0.05, help="accept-anyway probability")
-    p.add_argument("--mcmc-scheme", choices=MCMC_SCHEMES, default="fast",
-                   help="fast: proposals that can change the render, screened on a cheap"
-                        " render (delayed acceptance); paper: Algorithm 1 exactly")
+    p.add_argument("--mcmc-scheme", choices=MCMC_SCHEMES, default="paper",
+                   help="paper: Algorithm 1 exactly (default); fast: proposals that can change"
+                        " the render, screened on a cheap render (delayed acceptance)")
     p.add_argument("--sampler", default="library", choices=SAMPLERS,
                    help="library (embedded), hf (transformers), vllm (GPU), openai (endpoint)")
     p.add_argument("--model", default=None, metavar="PATH",

@@ -28,7 +28,7 @@ from tests.conftest import HOSTILE
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 FAST = RenderSettings(samples=1, threads=1)
-SPEC = JobSpec(n=6, k=2, mcmc_iters=4, mcmc_batch=2, seed=7)
+SPEC = JobSpec(n=6, k=2, mcmc_iters=4, mcmc_batch=2, seed=7, mcmc_scheme="fast")
 
 
 @pytest.fixture(scope="module")
