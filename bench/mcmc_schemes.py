@@ -40,7 +40,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.farm import FreshProcessPool, _launch  # noqa: E402
+from bench.farm import FreshProcessPool, _launch, _sampling  # noqa: E402
 from matfarm.actors.pool import RayRenderPool  # noqa: E402
 from matfarm.actors.scorer import LocalScorer  # noqa: E402
 from matfarm.cluster.connect import ClusterSettings, connect, disconnect  # noqa: E402
@@ -48,9 +48,7 @@ from matfarm.jobs.colour_fit import fit_index  # noqa: E402
 from matfarm.jobs.library_index import build_index  # noqa: E402
 from matfarm.jobs.mcmc import AtSize, mcmc_stage  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
-from matfarm.jobs.pipeline import sample_stage  # noqa: E402
 from matfarm.jobs.run import choose_metric, prepare_input  # noqa: E402
-from matfarm.samplers.base import SampleRequest  # noqa: E402
 from matfarm.samplers.library import LibrarySampler  # noqa: E402
 from matfarm.workers.studio import PRESETS, RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
@@ -89,14 +87,6 @@ class Trace:
         return min(best for t, best, _, _ in self.points if t <= wall)
 
 
-async def _sample(pool, sampler, spec, target, scorer, settings):
-    t = time.monotonic()
-    out = await sample_stage(spec, sampler, SampleRequest(image_jpeg=target, n=spec.n,
-                                                          seed=spec.seed),
-                             pool, scorer, settings)
-    return out, time.monotonic() - t
-
-
 async def _refine(spec, graph, loss, jpeg, pool, scorer, settings, trace, cheap=None):
     try:
         return await mcmc_stage(spec, graph, loss, jpeg, pool, scorer, settings, trace, cheap)
@@ -118,11 +108,11 @@ def _photo(photo: Path, args, settings: RenderSettings, cache: Path) -> dict:
     index, _ = asyncio.run(fit_index(index, min(spec.library_top, spec.n), target, pool))
     fit_s = time.monotonic() - t
     sampler = LibrarySampler(index, spec.library_top, spec.library_cross)
-    farm_samp, farm_samp_s = asyncio.run(_sample(pool, sampler, spec, target, scorer, settings))
+    farm_samp, farm_samp_s = asyncio.run(_sampling(pool, sampler, spec, target, scorer, settings))
     chosen = farm_samp.tried[farm_samp.selected]
     start_loss = chosen.record.loss
     fresh = FreshProcessPool(settings)
-    paper_samp, paper_samp_s = asyncio.run(_sample(fresh, sampler, spec, target, scorer,
+    paper_samp, paper_samp_s = asyncio.run(_sampling(fresh, sampler, spec, target, scorer,
                                                    settings))
     row = {"photo": photo.name, "metric": metric, "n": farm_samp.n, "k": farm_samp.k,
            "library_index_s": index_s, "colour_fit_s": fit_s,
