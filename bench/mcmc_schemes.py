@@ -134,7 +134,8 @@ def _photo(photo: Path, args, settings: RenderSettings, cache: Path) -> dict:
                paper_final_loss=paper_final,
                paper_render_changed=sum(bool(p.render_changed) for p in paper.proposals),
                paper_proposals=len(paper.proposals),
-               paper_accepted=sum(p.accepted for p in paper.proposals))
+               paper_accepted=sum(p.accepted for p in paper.proposals),
+               paper_render_s=[p.render_s for p in paper.proposals])
     print(json.dumps({"stage": "paper", **row}), flush=True)  # noqa: T201
     offset = farm_samp_s + fit_s
     fast_trace = Trace(offset, start_loss, deadline=paper_wall)
@@ -153,6 +154,8 @@ def _photo(photo: Path, args, settings: RenderSettings, cache: Path) -> dict:
         promoted = [(p.cheap_loss, p.loss) for p in fast.proposals
                     if p.cheap_loss is not None and p.loss is not None]
         row.update(matfarm_render_changed=sum(bool(p.render_changed) for p in fast.proposals),
+                   matfarm_accepted=sum(p.accepted for p in fast.proposals),
+                   matfarm_full_render_s=[p.render_s for p in fast.proposals],
                    matfarm_screened={r: sum(s.reason == r for s in fast.screened)
                                      for r in ("invalid", "unchanged", "worse", "budget")},
                    cheap_full_pairs=promoted)
