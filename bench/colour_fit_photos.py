@@ -29,13 +29,13 @@ from PIL import Image, ImageDraw
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from matfarm.actors.pool import LocalRenderPool  # noqa: E402
-from matfarm.actors.scorer import LocalScorer  # noqa: E402
+from matfarm.farm import FarmPlan, build_farm  # noqa: E402
 from matfarm.jobs.colour_fit import colour_stats, lab_distance  # noqa: E402
+from matfarm.jobs.farm import Farm  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
-from matfarm.jobs.run import Farm, run_job  # noqa: E402
+from matfarm.jobs.run import run_job  # noqa: E402
+from matfarm.settings import load_settings  # noqa: E402
 from matfarm.workers.studio import RenderSettings  # noqa: E402
-from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
 
 TILE = 192
 
@@ -78,9 +78,9 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     settings = RenderSettings(threads=1)
-    cache = Path.home() / ".cache" / "matfarm"
-    pool = LocalRenderPool(args.workers, WorkerSettings(render=settings))
-    farm = Farm(pool, lambda m, t: LocalScorer(m, t), cache, settings)
+    farm, _ = build_farm(load_settings(), FarmPlan(workers=args.workers, local=True,
+                                                   render=settings))
+    pool = farm.pool
     rows, sheet_rows = [], []
     try:
         for photo in args.photos:

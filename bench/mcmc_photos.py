@@ -17,18 +17,18 @@ import os
 import statistics
 import sys
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from matfarm.actors.pool import RayRenderPool  # noqa: E402
-from matfarm.actors.scorer import LocalScorer  # noqa: E402
 from matfarm.cluster.connect import ClusterSettings, connect, disconnect  # noqa: E402
+from matfarm.farm import FarmPlan, build_farm  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
-from matfarm.jobs.run import Farm, run_job  # noqa: E402
+from matfarm.jobs.run import run_job  # noqa: E402
+from matfarm.settings import load_settings  # noqa: E402
 from matfarm.workers.studio import RenderSettings  # noqa: E402
-from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
 
 
 def main() -> None:
@@ -46,16 +46,16 @@ def main() -> None:
     cpus = os.cpu_count() or 1
     connect(ClusterSettings(num_cpus=cpus, render_slots=cpus))
     settings = RenderSettings()  # every core: with B = 1 one such worker is fastest (BENCHMARKS)
-    cache = Path(tempfile.gettempdir()) / "matfarm-bench-cache"
+    env = replace(load_settings(), cache_dir=str(Path(tempfile.gettempdir())
+                                                 / "matfarm-bench-cache"))
     improvements = []
     for photo in args.photos:
-        pool = RayRenderPool(args.workers, WorkerSettings(render=settings), render_threads=1)
-        farm = Farm(pool, lambda m, t: LocalScorer(m, t), cache, settings)
+        farm, _ = build_farm(env, FarmPlan(workers=args.workers, render=settings))
         spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.iters, mcmc_batch=args.batch,
                        metric=args.metric, seed=args.seed)
         with tempfile.TemporaryDirectory() as out:
             result = asyncio.run(run_job(photo, spec, farm, Path(out)))
-        pool.close()
+        farm.pool.close()
         row = {"photo": photo.name, "metric": result.metric, "n": result.n, "k": result.k}
         if result.best is not None:
             row.update(selected_loss=result.best.selected_loss, final_loss=result.best.loss,

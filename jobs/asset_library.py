@@ -57,10 +57,11 @@ from matfarm.jobs.batch import (
     write_json,
 )
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.library_index import library_renders
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.outputs import RunFolder
-from matfarm.jobs.run import Farm, run_job
+from matfarm.jobs.run import run_job
 from matfarm.workers.protocol import AssetInfo, RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings
 
@@ -541,14 +542,14 @@ def read_library(out: Path, python: str | None = None) -> dict[str, Any]:
         InputError: ``out`` is not a folder.
         WorkerError: The Blender child failed.
     """
-    from matfarm.settings import load_settings
+    from matfarm.settings import Settings
     from matfarm.workers.assets import read_assets
 
     if not out.is_dir():
         raise InputError(f"{out}: no such folder")
     cats = {u: p for u, p, _ in read_cats(out / CATS_FILE)}
     files = sorted(f for f in out.rglob("*.blend") if META not in f.relative_to(out).parts)
-    found = read_assets(files, python or load_settings().worker_python)
+    found = read_assets(files, python or Settings().worker_python)
     assets, errors = [], []
     for f in files:
         entry = found.get(str(f), {})

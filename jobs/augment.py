@@ -64,12 +64,11 @@ from matfarm.materials.mutate import AUG, MutationError, mutate
 from matfarm.materials.tokens import EstimatedCounter, TokenCounter, token_counter
 from matfarm.materials.transpile import write_program
 from matfarm.samplers.prompts import FINETUNED
-from matfarm.settings import load_settings
 from matfarm.workers.protocol import RenderRequest, RenderResult
 from matfarm.workers.studio import PRESETS, RenderSettings
 
 if TYPE_CHECKING:
-    from matfarm.jobs.run import Farm
+    from matfarm.jobs.farm import Farm
 
 SPLITS = ("train", "val", "test")
 HUMAN = "<image>\n" + FINETUNED
@@ -513,14 +512,14 @@ async def augment(inputs: list[Path], spec: AugmentSpec, farm: Farm, out: Path,
     docstring); returns the summary (also ``out/summary.json``).
 
     ``parallel`` materials run at once (default: twice the pool's workers). ``counter``
-    defaults to the configured tokenizer, else the estimate.
+    defaults to the farm's configured tokenizer, else the estimate.
 
     Raises:
         InputError: Bad settings, no programs, or ``out`` holds another batch.
     """
     spec.check()
     items = collect(inputs, PROGRAM_SUFFIXES)
-    counter = counter or token_counter(load_settings().tokenizer)
+    counter = counter or token_counter(farm.process_settings().tokenizer)
     check_batch_folder(out, "augment", {**spec.to_dict(), "token_counter": counter.name})
     ledger = Ledger(out)
     ctx = _Context(spec, farm.settings_for(spec.preset), counter, out)

@@ -35,11 +35,10 @@ def metric_columns(spec: Any, entries: list[dict[str, Any]]) -> list[str]:
     return out + sorted(seen - set(out))
 
 
-def _missing(spec: Any, columns: list[str]) -> dict[str, str]:
+def _missing(spec: Any, columns: list[str], scoring: Any = None) -> dict[str, str]:
     from matfarm.scoring import ScoringConfig, availability
-    from matfarm.settings import load_settings
 
-    cfg = ScoringConfig.from_settings(load_settings())
+    cfg = scoring or ScoringConfig()
     out = {}
     for alias in spec.metrics:
         if not any(c == alias or c.startswith(alias + "-") for c in columns):
@@ -89,13 +88,14 @@ def _fmt(value: float | None, digits: int = 4) -> str:
 
 
 def write_reports(out: Path, spec: Any, items: list[Item], ledger: Ledger,
-                  summary: dict[str, Any]) -> None:
-    """Write ``metrics.csv``, ``report.md`` and ``report.html`` into ``out``."""
+                  summary: dict[str, Any], scoring: Any = None) -> None:
+    """Write ``metrics.csv``, ``report.md`` and ``report.html`` into ``out``; ``scoring``
+    (a ``ScoringConfig``; ``None``: the defaults) says why a metric is not available."""
     ids = {it.id for it in items}
     entries = [e for e in ledger.done().values() if e["id"] in ids]
     failed = [f for f in ledger.failed().values() if f["item"].split("/", 1)[-1] in ids]
     columns = metric_columns(spec, entries)
-    missing = _missing(spec, columns)
+    missing = _missing(spec, columns, scoring)
     rows = table_rows(spec, entries, failed, columns)
     (out / "metrics.csv").write_text(_csv(entries, failed, columns), encoding="utf-8")
     (out / "report.md").write_text(_markdown(spec, rows, columns, missing, failed, summary,

@@ -45,10 +45,11 @@ from matfarm.jobs.batch import (
     safe_part,
 )
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
-from matfarm.jobs.run import Farm, prepare_input, run_job
+from matfarm.jobs.run import prepare_input, run_job
 from matfarm.workers.protocol import RenderRequest
 
 PROTOCOLS = {"paper": (50, 20), "tight": (20, 4)}
@@ -302,9 +303,8 @@ class Evaluation:
     def _score_now(self, target: bytes, jpegs: list[bytes]) -> dict[str, list[float]]:
         from matfarm.scoring import MetricUnavailableError, Scorer, ScoringConfig
         from matfarm.scoring.images import decode_image
-        from matfarm.settings import load_settings
 
-        cfg = ScoringConfig.from_settings(load_settings())
+        cfg = self.farm.scoring() or ScoringConfig()
         images = [decode_image(data) for data in (target, *jpegs)]
         out: dict[str, list[float]] = {}
         for metric in self.spec.metrics:
@@ -347,5 +347,5 @@ async def evaluate(dataset: Path, spec: EvalSpec, farm: Farm, out: Path,
     summary = {"items": len(items), "runs": outcome.total, **outcome_fields(outcome),
                "wall_s": time.monotonic() - t0, "workers": farm.pool.size,
                "parallel": parallel, "unavailable_metrics": ev.unavailable}
-    write_reports(out, spec, items, ledger, summary)
+    write_reports(out, spec, items, ledger, summary, farm.scoring())
     return summary

@@ -14,8 +14,7 @@ import functools
 import io
 import time
 import uuid
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +26,7 @@ from matfarm.errors import InputError
 from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.colour_fit import fit_index
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.mcmc import AtSize, Refinement, mcmc_stage
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
@@ -42,9 +42,8 @@ from matfarm.materials.transpile import to_named, write_program
 from matfarm.samplers.base import SampleRequest
 from matfarm.samplers.library import LibrarySampler
 from matfarm.samplers.registry import model_factory
-from matfarm.settings import load_settings
 from matfarm.workers.protocol import AssetInfo, RenderRequest
-from matfarm.workers.studio import PRESETS, RenderSettings
+from matfarm.workers.studio import RenderSettings
 
 INPUT_SIZE = 512
 
@@ -75,54 +74,6 @@ def choose_metric(name: str, cfg: Any = None) -> str:
     from matfarm.scoring import choose_metric as choose
 
     return choose(name, cfg)
-
-
-@dataclass
-class Farm:
-    """What a job runs on."""
-
-    pool: RenderPool
-    make_scorer: Callable[[str, bytes], Any]
-    """(metric name, target JPEG) -> a scorer with ``name`` and ``await losses(jpegs)``."""
-    cache_dir: Path
-    render_settings: RenderSettings | None = None
-    """Settings to render with instead of the spec's preset (threads, device...)."""
-    make_sampler: Callable[[Callable[[], Any], dict[str, Any]], Any] | None = None
-    """Given a sampler factory and Ray actor options, the sampler to use (e.g. a pool of Ray
-    replicas); ``None``: call the factory here."""
-    settings: Any = None
-    """Process settings (``matfarm.settings.Settings``) for model samplers."""
-    gpus: bool = False
-    """Whether the cluster has GPUs for sampler replicas."""
-    resources: dict[str, float] | None = None
-    """The cluster's resources (``ray.cluster_resources()``): where GPU replicas may go."""
-    threads: int | None = None
-    """Render threads to use with the spec's preset (when ``render_settings`` is None)."""
-    render_budget_s: float = 0
-    """Worker seconds each pipeline run on this farm may render (``jobs.budget``; 0: no
-    limit). The service sets it for its jobs and for every pipeline run inside a batch."""
-
-    def scoring(self) -> Any:
-        """The scoring configuration of this farm's settings (``MATFARM_VGG19_WEIGHTS`` ...);
-        ``None`` (the defaults) when the farm has no settings."""
-        if self.settings is None:
-            return None
-        from matfarm.scoring.config import ScoringConfig
-
-        return ScoringConfig.from_settings(self.settings)
-
-    def settings_for(self, preset: str) -> RenderSettings:
-        """What this farm renders a job of render preset ``preset`` with (the preset, this
-        farm's threads, and the operator's ``MATFARM_RENDER_TIMEOUT_S``/``_MEMORY_MB``)."""
-        if self.render_settings is not None:
-            return self.render_settings
-        settings = PRESETS[preset]
-        if self.threads is not None:
-            settings = settings.replace(threads=self.threads)
-        if self.settings is not None:  # the operator's per-render limits
-            settings = settings.replace(timeout_s=self.settings.render_timeout_s,
-                                        memory_mb=self.settings.render_memory_mb)
-        return settings
 
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
@@ -182,7 +133,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
         factory, options = functools.partial(LibrarySampler, index, spec.library_top,
                                              spec.library_cross), {}
     else:
-        factory, options = model_factory(spec.model_choice(), farm.settings or load_settings(),
+        factory, options = model_factory(spec.model_choice(), farm.process_settings(),
                                          farm.gpus, farm.resources)
     t0 = time.monotonic()
     progress("sampler", {"state": "start", "sampler": spec.sampler})

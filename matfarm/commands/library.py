@@ -135,9 +135,10 @@ def preview_status(preview: dict[str, Any]) -> str:
 
 def _list(args: argparse.Namespace) -> int:
     from matfarm.jobs.asset_library import read_library
+    from matfarm.settings import load_settings
 
     try:
-        found = read_library(args.library)
+        found = read_library(args.library, load_settings().worker_python)
     except MatfarmError as err:
         return _fail(str(err))
     for a in found["assets"]:

@@ -18,7 +18,6 @@ from __future__ import annotations
 import argparse
 import asyncio
 import dataclasses
-import os
 import sys
 import time
 from pathlib import Path
@@ -165,41 +164,17 @@ def _summary(result: Any, out: Path) -> str:
 
 
 def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, Any]:
-    """(farm, stop) for ``jobs`` jobs at once (each needs a scorer slot)."""
-    from matfarm.actors.pool import LocalRenderPool, RayRenderPool
-    from matfarm.actors.scorer import LocalScorer, RayScorer
-    from matfarm.cluster.resources import worker_plan
-    from matfarm.jobs.run import Farm
-    from matfarm.scoring.config import ScoringConfig
+    """(farm, stop) for ``jobs`` jobs at once rendering with ``settings``
+    (``matfarm.farm.build_farm`` with this command line's plan)."""
+    from matfarm.farm import FarmPlan, build_farm
     from matfarm.settings import load_settings
-    from matfarm.workers.supervisor import WorkerSettings
 
     env = load_settings()
     if getattr(args, "openai_dialect", None):
         env = dataclasses.replace(env, openai_dialect=args.openai_dialect)
-    scoring = ScoringConfig.from_settings(env)
-    workers, threads = worker_plan(os.cpu_count() or 1, args.workers)
-    render = settings.replace(threads=threads)
-    wsettings = WorkerSettings.from_settings(env, render)
-    cache = Path(env.cache_dir).expanduser()
-    if args.local:
-        import torch
-
-        pool = LocalRenderPool(workers, wsettings)
-        return Farm(pool, lambda m, t: LocalScorer(m, t, scoring), cache, render, settings=env,
-                    gpus=torch.cuda.is_available()), None
-    from matfarm.cluster.connect import ClusterSettings, connect, disconnect
-
-    info = connect(ClusterSettings(address=env.ray_address, render_slots=workers,
-                                   scorer_slots=jobs + 1))
-    from matfarm.actors.sampler import SamplerPool
-
-    replicas = args.sampler_replicas or env.sampler_replicas
-    pool = RayRenderPool(workers, wsettings, render_threads=threads)
-    return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, render,
-                make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=env,
-                gpus=info.resources.get("GPU", 0) > 0, resources=info.resources), \
-        disconnect if info.started else None
+    return build_farm(env, FarmPlan(workers=args.workers, local=bool(args.local), jobs=jobs,
+                                    render=settings,
+                                    sampler_replicas=getattr(args, "sampler_replicas", None)))
 
 
 def run(args: argparse.Namespace) -> int:

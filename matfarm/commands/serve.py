@@ -61,10 +61,10 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _runner(env: Any, store: Any, args: argparse.Namespace) -> int:
-    from matfarm.api.service import build_runner
     from matfarm.cluster.connect import disconnect
+    from matfarm.farm import FarmPlan, build_runner
 
-    runner = build_runner(env, store, args.workers, args.max_jobs)
+    runner = build_runner(env, store, FarmPlan(workers=args.workers, jobs=args.max_jobs))
     stop = asyncio.Event()
 
     async def main() -> None:

@@ -28,8 +28,8 @@ from matfarm.jobs.asset_library import (
     read_cats,
     read_library,
 )
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.run import Farm
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 

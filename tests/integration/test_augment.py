@@ -29,7 +29,7 @@ from matfarm.jobs.augment import (
     material_key,
     split_materials,
 )
-from matfarm.jobs.run import Farm
+from matfarm.jobs.farm import Farm
 from matfarm.materials.tokens import EstimatedCounter
 from matfarm.workers.protocol import RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings

@@ -18,8 +18,8 @@ from matfarm.actors.scorer import LocalScorer
 from matfarm.actors.shared import SharedPool
 from matfarm.api.app import ApiSettings
 from matfarm.api.runner import Runner
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.run import Farm
 from matfarm.jobs.store import JobStore
 from matfarm.settings import load_settings
 from matfarm.workers.studio import RenderSettings

@@ -22,8 +22,8 @@ from PIL import Image
 from matfarm.actors.pool import LocalRenderPool, RayRenderPool
 from matfarm.actors.scorer import LocalScorer, RayScorer
 from matfarm.jobs.evaluate import EvalConfig, EvalSpec, config_spec, evaluate, load_dataset
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.run import Farm
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 

@@ -13,8 +13,9 @@ import pytest
 from matfarm.actors.pool import RayRenderPool
 from matfarm.actors.scorer import RayScorer
 from matfarm.cluster.resources import BLENDER_SLOT, SCORER_SLOT
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.run import Farm, run_job
+from matfarm.jobs.run import run_job
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 from tests.builders import strip_timings

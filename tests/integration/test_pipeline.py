@@ -18,8 +18,9 @@ from PIL import Image
 
 from matfarm.actors.pool import LocalRenderPool, RayRenderPool
 from matfarm.actors.scorer import LocalScorer, RayScorer
+from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.run import Farm, run_job
+from matfarm.jobs.run import run_job
 from matfarm.workers.protocol import RenderRequest
 from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings

@@ -72,6 +72,45 @@ def test_leaves_do_not_import_the_farm():
                         and parts[1] in ("actors", "jobs", "api")), f"{path} imports {mod}"
 
 
+def test_settings_are_loaded_only_by_the_entry_points():
+    """``load_settings`` is called in ``matfarm/`` only (the commands and the composition
+    root); everything below takes the settings as an argument."""
+    for path, tree in _sources():
+        if path.relative_to(ROOT).parts[0] == "matfarm":
+            continue
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call):
+                name = getattr(node.func, "id", None) or getattr(node.func, "attr", None)
+                assert name != "load_settings", f"{path}:{node.lineno} loads the settings"
+
+
+API_REACHES = ("matfarm.api", "matfarm.jobs", "matfarm.errors",
+               "matfarm.cluster.autoscale")  # the autoscaling policy (DESIGN: cluster/)
+
+
+def test_api_reaches_only_jobs():
+    """The service's code reaches the pools, the cluster and the scorers through ``jobs/``
+    and the farm ``matfarm.farm`` builds for it, never directly."""
+    for path, tree in _sources():
+        if path.relative_to(ROOT).parts[0] != "api":
+            continue
+        for mod in _imports(tree):
+            if mod.split(".")[0] == "matfarm":
+                assert any(mod == a or mod.startswith(a + ".") for a in API_REACHES), \
+                    f"{path} imports {mod}"
+
+
+def test_farms_are_assembled_only_in_the_composition_root():
+    """Package code builds a ``Farm`` only in ``matfarm/farm.py`` (tests and benches may
+    build their own around a pool they need)."""
+    for path, tree in _sources():
+        if path.relative_to(ROOT).as_posix() == "matfarm/farm.py":
+            continue
+        for node in ast.walk(tree):
+            builds = isinstance(node, ast.Call) and getattr(node.func, "id", None) == "Farm"
+            assert not builds, f"{path}:{node.lineno} builds a Farm"
+
+
 def test_one_exec_site():
     for path, tree in _sources():
         for node in ast.walk(tree):

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from matfarm.errors import ConfigError
-from matfarm.jobs.run import Farm
+from matfarm.jobs.farm import Farm
 from matfarm.settings import child_environment, load_settings
 from matfarm.workers.studio import PRESETS, RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
