@@ -38,7 +38,8 @@ from matfarm.cluster.autoscale import (
     room_for,
 )
 from matfarm.errors import MatfarmError
-from matfarm.jobs.batches import KINDS, batch_spec, failed_items, run_batch
+from matfarm.jobs import events
+from matfarm.jobs.batches import batch_spec, failed_items, run_batch
 from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.models import JobSpec
@@ -165,7 +166,7 @@ class Runner:
         view.on_result = self._observe
         kept = KeptRenders(view, folder / "renders")
         if resumed:
-            store.event(job_id, "resume", {"runner": self.id, "renders_kept": kept.kept()})
+            store.event(job_id, events.Resumed(runner=self.id, renders_kept=kept.kept()))
         try:
             summary, why, sampler_s = await self._execute(rec, view, kept, folder)
         except asyncio.CancelledError:
@@ -200,8 +201,8 @@ class Runner:
     async def _execute(self, rec: JobRecord, view: Any, kept: KeptRenders,
                        folder: Path) -> tuple[dict[str, Any], str | None, float]:
         """Run a job or a batch: (summary, why it failed or None, sampler seconds)."""
-        def progress(stage: str, info: dict[str, Any]) -> None:
-            self._progress(rec.id, kept, stage, info)
+        def progress(event: events.Event) -> None:
+            self._progress(rec.id, kept, event)
 
         if rec.kind == "run":
             spec = msgspec.convert(rec.spec, JobSpec)
@@ -215,7 +216,7 @@ class Runner:
         if self.batch_budget_s:
             used = float(self.store.checkpoint(rec.id).get("render_used_s") or 0.0)
             pool = RenderBudget(view, self.batch_budget_s, lambda u, b: progress(
-                "budget", {"used_s": round(u, 3), "budget_s": b, "scope": "batch"}), used)
+                events.Budget(used_s=round(u, 3), budget_s=b, scope="batch")), used)
             if rec.id in self.active:
                 self.active[rec.id].budget = pool
         farm = replace(self.make_farm(pool), render_budget_s=self.render_budget_s)
@@ -229,22 +230,24 @@ class Runner:
         why = f"every item failed ({failed})" if ran and failed >= ran else None
         return _jsonable(summary), why, 0.0
 
-    def _progress(self, job_id: str, kept: KeptRenders, stage: str, info: dict) -> None:
+    def _progress(self, job_id: str, kept: KeptRenders, event: events.Event) -> None:
         store = self.store
-        store.event(job_id, stage, info)
+        store.event(job_id, event)
         act = self.active.get(job_id)
         if act is None:
             return
         brief: dict[str, Any] = {}
-        if stage == "mcmc":
-            brief = {"mcmc_done": info["done"], "mcmc_total": info["total"],
-                     "mcmc_considered": info.get("considered", info["done"]),
-                     "best_loss": info["best_loss"], "start_loss": info["start_loss"]}
-        elif stage == "sampling":
-            brief = {k: info[k] for k in SAMPLING_KEYS}
+        stage = event.stage
+        if isinstance(event, events.Mcmc):
+            brief = {"mcmc_done": event.done, "mcmc_total": event.total,
+                     "mcmc_considered": event.considered,
+                     "best_loss": event.best_loss, "start_loss": event.start_loss}
+        elif isinstance(event, events.Sampling):
+            brief = {k: getattr(event, k) for k in SAMPLING_KEYS}
             store.count("candidates")
-        elif stage in KINDS:
-            brief = {f"items_{k}": info[k] for k in BATCH_KEYS if k in info}
+        elif isinstance(event, events.Batch):
+            brief = {f"items_{k}": getattr(event, k) for k in BATCH_KEYS}
+            stage = event.kind  # the job's stage is its kind (eval, library, augment)
         act.progress.update(brief, stage=stage)
         now = time.monotonic()
         if now - act.written > 0.5 or stage != act.progress.get("_last"):

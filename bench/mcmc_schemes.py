@@ -44,6 +44,7 @@ from bench.farm import FreshProcessPool, _launch, _sampling  # noqa: E402
 from matfarm.actors.pool import RayRenderPool  # noqa: E402
 from matfarm.actors.scorer import LocalScorer  # noqa: E402
 from matfarm.cluster.connect import ClusterSettings, connect, disconnect  # noqa: E402
+from matfarm.jobs import events  # noqa: E402
 from matfarm.jobs.colour_fit import fit_index  # noqa: E402
 from matfarm.jobs.library_index import build_index  # noqa: E402
 from matfarm.jobs.mcmc import AtSize, mcmc_stage  # noqa: E402
@@ -67,16 +68,15 @@ class Trace:
         self.offset, self.deadline, self.on_accept = offset, deadline, on_accept
         self.points = [(offset, start_loss, 0, 0)]
 
-    def __call__(self, stage: str, info: dict) -> None:
-        if stage != "mcmc":
+    def __call__(self, event: events.Event) -> None:
+        if not isinstance(event, events.Mcmc):
             return
         if self.on_accept is not None:
-            for p in info["proposals"]:
+            for p in event.proposals:
                 if p["accepted"]:
                     self.on_accept()
         now = self.offset + time.monotonic() - self.t0
-        self.points.append((now, info["best_loss"], info["done"], info.get("considered",
-                                                                          info["done"])))
+        self.points.append((now, event.best_loss, event.done, event.considered))
         if self.deadline is not None and now >= self.deadline:
             raise Deadline
 

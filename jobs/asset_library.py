@@ -44,11 +44,9 @@ from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs.batch import (
     IMAGE_SUFFIXES,
     PROGRAM_SUFFIXES,
-    BatchProgress,
     FarmShare,
     Item,
     Ledger,
-    _quiet,
     check_batch_folder,
     collect,
     outcome_fields,
@@ -57,6 +55,7 @@ from matfarm.jobs.batch import (
     write_json,
 )
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.events import Progress, quiet
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.library_index import library_renders
 from matfarm.jobs.models import JobSpec
@@ -280,7 +279,7 @@ class _Ctx:
 
 
 async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: Path,
-                        progress: BatchProgress = _quiet, retry_failed: bool = False,
+                        progress: Progress = quiet, retry_failed: bool = False,
                         parallel: int | None = None) -> dict[str, Any]:
     """Build (or resume, or extend) the asset library ``out`` from ``inputs``; returns the
     summary (see :func:`finish`) plus the batch counts.
@@ -301,7 +300,7 @@ async def build_library(inputs: list[Path], spec: LibrarySpec, farm: Farm, out: 
         await _prime_library(share, farm, ctx.settings.threads)
     works = [(p.item.id, _work(ctx, p)) for p in planned]
     outcome = await run_items(works, ledger, parallel or max(1, 2 * farm.pool.size), progress,
-                              retry_failed, stage="library", spent=lambda: budget_spent(farm.pool))
+                              retry_failed, kind="library", spent=lambda: budget_spent(farm.pool))
     summary = finish(out, ledger, spec)
     return {**summary, "items": outcome.total, **outcome_fields(outcome)}
 

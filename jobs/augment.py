@@ -47,17 +47,16 @@ import numpy as np
 from matfarm.errors import InputError
 from matfarm.jobs.batch import (
     PROGRAM_SUFFIXES,
-    BatchProgress,
     FarmShare,
     Item,
     Ledger,
-    _quiet,
     check_batch_folder,
     collect,
     run_items,
     write_json,
 )
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.events import Progress, quiet
 from matfarm.materials.downgrade import to_33
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.mutate import AUG, MutationError, mutate
@@ -505,7 +504,7 @@ def _summary(items: list[Item], ledger: Ledger, spec: AugmentSpec, counter: Toke
 
 
 async def augment(inputs: list[Path], spec: AugmentSpec, farm: Farm, out: Path,
-                  progress: BatchProgress = _quiet, retry_failed: bool = False,
+                  progress: Progress = quiet, retry_failed: bool = False,
                   parallel: int | None = None,
                   counter: TokenCounter | None = None) -> dict[str, Any]:
     """Augment every material program under ``inputs`` into ``out`` (see the module
@@ -533,7 +532,7 @@ async def augment(inputs: list[Path], spec: AugmentSpec, farm: Farm, out: Path,
 
     outcome = await run_items([(i.id, work(i)) for i in items], ledger,
                               parallel or 2 * max(1, farm.pool.size), progress,
-                              retry_failed, stage="augment",
+                              retry_failed, kind="augment",
                               spent=lambda: budget_spent(farm.pool))
     done = {i.id: ledger.entries[i.id] for i in items
             if ledger.entries.get(i.id, {}).get("state") == "done"}

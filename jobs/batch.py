@@ -27,16 +27,13 @@ from typing import Any
 
 from matfarm.actors.shared import SharedPool
 from matfarm.errors import InputError, MatfarmError
+from matfarm.jobs import events
+from matfarm.jobs.events import Progress
 
 log = logging.getLogger(__name__)
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp", ".tga")
 PROGRAM_SUFFIXES = (".py",)
 LEDGER = "state.jsonl"
-BatchProgress = Callable[[str, dict[str, Any]], None]
-
-
-def _quiet(stage: str, info: dict[str, Any]) -> None:
-    """Progress callback that ignores everything."""
 
 
 @dataclass(frozen=True)
@@ -165,8 +162,8 @@ class Outcome:
 
 
 async def run_items(items: list[tuple[str, Callable[[], Awaitable[dict[str, Any]]]]],
-                    ledger: Ledger, parallel: int, progress: BatchProgress = _quiet,
-                    retry_failed: bool = False, stage: str = "batch",
+                    ledger: Ledger, parallel: int, progress: Progress = events.quiet,
+                    retry_failed: bool = False, kind: str = "batch",
                     spent: Callable[[], bool] | None = None) -> Outcome:
     """Run each ``(id, work)`` not yet finished, ``parallel`` at once; ``work()`` returns what
     the ledger keeps for the item. A :class:`MatfarmError` (bad input) or any other exception
@@ -181,15 +178,15 @@ async def run_items(items: list[tuple[str, Callable[[], Awaitable[dict[str, Any]
     state = {"total": len(items), "done": sum(1 for v in before.values() if v == "done"),
              "failed": sum(1 for v in before.values() if v == "failed"), "resumed": resumed,
              "skipped": 0}
-    progress(stage, {**state, "item": None})
+    progress(events.Batch(kind=kind, **state))
 
     async def one(key: str, work: Callable[[], Awaitable[dict[str, Any]]]) -> None:
         async with gate:
             if spent is not None and spent():
                 state["skipped"] += 1
-                progress(stage, {**state, "item": key, "state": "skipped"})
+                progress(events.Batch(kind=kind, **state, item=key, state="skipped"))
                 return
-            progress(stage, {**state, "item": key, "state": "start"})
+            progress(events.Batch(kind=kind, **state, item=key, state="start"))
             try:
                 info = await work()
             except asyncio.CancelledError:
@@ -197,18 +194,19 @@ async def run_items(items: list[tuple[str, Callable[[], Awaitable[dict[str, Any]
             except MatfarmError as err:
                 ledger.record(key, "failed", error=str(err))
                 state["failed"] += 1
-                progress(stage, {**state, "item": key, "state": "failed", "error": str(err)})
+                progress(events.Batch(kind=kind, **state, item=key, state="failed",
+                                      error=str(err)))
                 return
             except Exception as err:
                 log.error("item %s: %s", key, traceback.format_exc())
                 why = f"internal error: {type(err).__name__}: {err}"
                 ledger.record(key, "failed", error=why)
                 state["failed"] += 1
-                progress(stage, {**state, "item": key, "state": "failed", "error": why})
+                progress(events.Batch(kind=kind, **state, item=key, state="failed", error=why))
                 return
             ledger.record(key, "done", **info)
             state["done"] += 1
-            progress(stage, {**state, "item": key, "state": "done"})
+            progress(events.Batch(kind=kind, **state, item=key, state="done"))
 
     await asyncio.gather(*(one(k, w) for k, w in todo))
     return Outcome(total=len(items), done=state["done"], failed=state["failed"],

@@ -14,7 +14,7 @@ from typing import Any
 import msgspec
 
 from matfarm.errors import InputError
-from matfarm.jobs.batch import BatchProgress, _quiet
+from matfarm.jobs.events import Progress, quiet
 
 KINDS = ("eval", "library", "augment")
 MANIFEST = "manifest.jsonl"
@@ -69,7 +69,7 @@ def with_job_specs(kind: str, spec: Any, specs: list[Any]) -> Any:
 
 
 async def run_batch(kind: str, spec: Any, inputs: Path, farm: Any, out: Path,
-                    progress: BatchProgress = _quiet, parallel: int | None = None
+                    progress: Progress = quiet, parallel: int | None = None
                     ) -> dict[str, Any]:
     """Run or resume a batch of ``kind`` over the files in ``inputs`` into ``out``."""
     parallel = parallel or 2 * max(1, farm.pool.size)

@@ -33,11 +33,9 @@ import msgspec
 from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs.batch import (
     IMAGE_SUFFIXES,
-    BatchProgress,
     FarmShare,
     Item,
     Ledger,
-    _quiet,
     check_batch_folder,
     collect,
     outcome_fields,
@@ -45,6 +43,7 @@ from matfarm.jobs.batch import (
     safe_part,
 )
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.events import Progress, quiet
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.outputs import RunFolder
@@ -331,7 +330,7 @@ def _bind(fn: Any, *args: Any) -> Any:
 
 
 async def evaluate(dataset: Path, spec: EvalSpec, farm: Farm, out: Path,
-                   progress: BatchProgress = _quiet, parallel: int = 2,
+                   progress: Progress = quiet, parallel: int = 2,
                    retry_failed: bool = False) -> dict[str, Any]:
     """Run (or resume) an evaluation and write its reports; returns the summary."""
     from matfarm.jobs.eval_report import write_reports

@@ -45,9 +45,11 @@ import msgspec
 import numpy as np
 
 from matfarm.actors.pool import RenderPool
+from matfarm.jobs import events
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.events import Progress
 from matfarm.jobs.models import JobSpec, McmcStats, Proposal, Screened
-from matfarm.jobs.pipeline import Progress, _quiet, _request
+from matfarm.jobs.pipeline import _request
 from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.mutate import MCMC, MCMC_FAST, MutationError, mutate
 from matfarm.materials.transpile import to_named
@@ -120,7 +122,7 @@ def cheap_settings(settings: RenderSettings) -> RenderSettings:
 
 async def mcmc_stage(spec: JobSpec, graph: MaterialGraph, loss: float, jpeg: bytes,
                      pool: RenderPool, scorer: Any, settings: RenderSettings,
-                     progress: Progress = _quiet, cheap_scorer: Any = None) -> Refinement:
+                     progress: Progress = events.quiet, cheap_scorer: Any = None) -> Refinement:
     """Refine ``graph`` (loss ``loss``, full render ``jpeg``) with at most ``spec.mcmc_iters``
     full renders, by ``spec.mcmc_scheme``. ``cheap_scorer`` scores the ``fast`` scheme's cheap
     renders (``AtSize(scorer)`` in a job; ``None``: ``scorer`` itself)."""
@@ -185,10 +187,10 @@ async def _paper(spec: JobSpec, chains: list[Chain], out: Refinement, pool: Rend
 
 
 def _report(progress: Progress, out: Refinement, budget: int, first: int) -> None:
-    progress("mcmc", {"done": len(out.proposals), "total": budget,
-                      "considered": len(out.proposals) + len(out.screened),
-                      "best_loss": out.best_loss, "start_loss": out.start_loss,
-                      "proposals": msgspec.to_builtins(out.proposals[first:])})
+    progress(events.Mcmc(done=len(out.proposals), total=budget,
+                         considered=len(out.proposals) + len(out.screened),
+                         best_loss=out.best_loss, start_loss=out.start_loss,
+                         proposals=msgspec.to_builtins(out.proposals[first:])))
 
 
 def _step(out: Refinement, chains: list[Chain], t: int, batch: dict, results: dict,

@@ -23,18 +23,15 @@ from typing import Any
 import msgspec
 
 from matfarm.actors.pool import RenderPool
+from matfarm.jobs import events
 from matfarm.jobs.budget import exhausted as budget_spent
+from matfarm.jobs.events import Progress
 from matfarm.jobs.models import CandidateRecord, JobSpec
 from matfarm.samplers.base import Sampler, SampleRequest
 from matfarm.workers.protocol import RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings
 
 log = logging.getLogger(__name__)
-Progress = Callable[[str, dict[str, Any]], None]
-
-
-def _quiet(stage: str, info: dict[str, Any]) -> None:
-    """Default progress callback: nothing."""
 
 
 @dataclass
@@ -98,7 +95,7 @@ def _prefix(done: dict[int, Tried], k: int) -> tuple[int, int, bool]:
 
 async def sample_stage(spec: JobSpec, sampler: Sampler, request: SampleRequest,
                        pool: RenderPool, scorer: Any, settings: RenderSettings,
-                       progress: Progress = _quiet,
+                       progress: Progress = events.quiet,
                        on_tried: Callable[[Tried], None] | None = None) -> Sampling:
     """Stream candidates into the pool until K valid (in sample order) or N tried.
 
@@ -172,6 +169,6 @@ def _report(tried: Tried, done: dict[int, Tried], spec: JobSpec, progress: Progr
     if on_tried is not None:
         on_tried(tried)
     n, valid, _ = _prefix(done, spec.k)
-    progress("sampling", {"tried": len(done), "valid": sum(
-        t.record.valid for t in done.values()), "n": n, "k": valid, "k_target": spec.k,
-        "n_max": spec.n, "candidate": msgspec.to_builtins(tried.record)})
+    progress(events.Sampling(
+        tried=len(done), valid=sum(t.record.valid for t in done.values()), n=n, k=valid,
+        k_target=spec.k, n_max=spec.n, candidate=msgspec.to_builtins(tried.record)))

@@ -23,21 +23,17 @@ import msgspec
 from matfarm import __version__
 from matfarm.actors.pool import RenderPool
 from matfarm.errors import InputError
+from matfarm.jobs import events
 from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.colour_fit import fit_index
+from matfarm.jobs.events import Progress
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.mcmc import AtSize, Refinement, mcmc_stage
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
 from matfarm.jobs.outputs import RunFolder, candidate_index
-from matfarm.jobs.pipeline import (
-    Progress,
-    Sampling,
-    Tried,
-    _quiet,
-    sample_stage,
-)
+from matfarm.jobs.pipeline import Sampling, Tried, sample_stage
 from matfarm.materials.transpile import to_named, write_program
 from matfarm.samplers.base import SampleRequest
 from matfarm.samplers.library import LibrarySampler
@@ -77,13 +73,13 @@ def choose_metric(name: str, cfg: Any = None) -> str:
 
 
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
-                  progress: Progress = _quiet) -> JobResult:
+                  progress: Progress = events.quiet) -> JobResult:
     """Run the pipeline on ``image`` and write the output directory ``out``."""
     spec.check()
     if farm.render_budget_s and not isinstance(farm.pool, RenderBudget):
         farm = replace(farm, pool=RenderBudget(farm.pool, farm.render_budget_s, lambda u, b:
-                                               progress("budget", {"used_s": round(u, 3),
-                                                                   "budget_s": b})))
+                                               progress(events.Budget(used_s=round(u, 3),
+                                                                      budget_s=b))))
     t_start = time.monotonic()
     target = await asyncio.to_thread(prepare_input, image)
     out.mkdir(parents=True, exist_ok=True)
@@ -121,12 +117,12 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
     fits: list[FitRecord] = []
     t0 = time.monotonic()
     if spec.sampler == "library":
-        progress("library", {"state": "start"})
+        progress(events.LibraryIndex(state="start"))
         index = await build_index(farm.pool, scorer, farm.cache_dir, settings.threads)
         timings["library_index"] = time.monotonic() - t0
         if spec.colour_fit:
             t0 = time.monotonic()
-            progress("colour_fit", {"state": "start"})
+            progress(events.ColourFit(state="start"))
             index, fits = await fit_index(index, min(spec.library_top, spec.n), target,
                                           farm.pool, settings.threads)
             timings["colour_fit"] = time.monotonic() - t0
@@ -136,7 +132,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
         factory, options = model_factory(spec.model_choice(), farm.process_settings(),
                                          farm.gpus, farm.resources)
     t0 = time.monotonic()
-    progress("sampler", {"state": "start", "sampler": spec.sampler})
+    progress(events.SamplerStart(state="start", sampler=spec.sampler))
     sampler = farm.make_sampler(factory, options) if farm.make_sampler else factory()
     timings["sampler_start"] = time.monotonic() - t0
     try:

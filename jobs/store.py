@@ -27,7 +27,7 @@ from typing import Any
 import msgspec
 
 from matfarm.errors import InputError, MatfarmError
-from matfarm.jobs import keys
+from matfarm.jobs import events, keys
 from matfarm.jobs.models import JobSpec
 
 STATES = ("queued", "running", "done", "failed", "cancelled")
@@ -174,7 +174,7 @@ class JobStore:
         pipe.sadd(keys.in_state("queued"), job_id)
         pipe.xadd(keys.queue(priority), {"job": job_id})
         pipe.execute()
-        self.event(job_id, "state", {"state": "queued"})
+        self.event(job_id, events.JobState(state="queued"))
         return rec, True
 
     def _reserve(self, owner: str, job_id: str, undo: Callable[[], None]) -> None:
@@ -230,7 +230,7 @@ class JobStore:
                 except redis.WatchError:
                     continue
             if rec.state != before:
-                self.event(job_id, "state", {"state": rec.state, "error": rec.error})
+                self.event(job_id, events.JobState(state=rec.state, error=rec.error))
             return rec
 
     def list(self, owner: str | None, state: str | None = None, limit: int = 50,
@@ -281,10 +281,10 @@ class JobStore:
 
     # -- events and checkpoints -------------------------------------------------------------
 
-    def event(self, job_id: str, stage: str, info: dict[str, Any]) -> bytes:
-        """Append a progress event; its stream id."""
-        return self.r.xadd(keys.events(job_id), {"stage": stage,
-                                                 "data": msgspec.json.encode(info)},
+    def event(self, job_id: str, event: events.Event) -> bytes:
+        """Append a progress event (``jobs.events``); its stream id."""
+        return self.r.xadd(keys.events(job_id), {"stage": event.stage,
+                                                 "data": msgspec.json.encode(event.fields())},
                            maxlen=EVENTS_MAX, approximate=True)
 
     def events(self, job_id: str, after: str = "0", block_ms: int | None = None,

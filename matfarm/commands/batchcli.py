@@ -65,20 +65,22 @@ class BatchBar(Bars):
         super().__init__(stream)
         self.command = command
 
-    def __call__(self, stage: str, info: dict[str, Any]) -> None:
-        """Progress callback for :func:`matfarm.jobs.batch.run_items`."""
-        if "total" not in info:
+    def __call__(self, event: Any) -> None:
+        """Progress callback for :func:`matfarm.jobs.batch.run_items` (``jobs.events``)."""
+        from matfarm.jobs import events
+
+        if not isinstance(event, events.Batch):
             return
-        total, done, failed = info["total"], info["done"], info["failed"]
-        label = self.command if stage == self.command else f"{self.command} {stage}"
+        total, done, failed = event.total, event.done, event.failed
+        label = self.command if event.kind == self.command else f"{self.command} {event.kind}"
         line = (f"{label} [{self._bar(done + failed, total)}] {done + failed}/"
                 f"{total} items, {failed} failed")
-        if info.get("resumed"):
-            line += f", {info['resumed']} from before"
-        if info.get("state") == "failed":
+        if event.resumed:
+            line += f", {event.resumed} from before"
+        if event.state == "failed":
             self.stream.write(("\n" if self.tty else "") +
-                              f"{self.command}: {info['item']} failed: {info['error']}\n")
-        self.show(line, line != self.last and info.get("state") != "start", 2.0)
+                              f"{self.command}: {event.item} failed: {event.error}\n")
+        self.show(line, line != self.last and event.state != "start", 2.0)
 
 
 def run_on_farm(command: str, args: argparse.Namespace, preset: str,

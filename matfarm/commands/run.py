@@ -101,21 +101,28 @@ class Bars:
         fill = int(width * min(done, total) / total) if total else width
         return "#" * fill + "." * (width - fill)
 
-    def __call__(self, stage: str, info: dict[str, Any]) -> None:
-        """Progress callback for the pipeline."""
-        if stage == "library":
+    def __call__(self, event: Any) -> None:
+        """Progress callback for the pipeline (a ``jobs.events`` event)."""
+        from matfarm.jobs import events
+
+        if isinstance(event, events.LibraryIndex):
             line = "library  ranking the shipped materials against the image"
-        elif stage == "colour_fit":
+        elif isinstance(event, events.ColourFit):
             line = "colour   fitting the nearest materials' colours to the image"
-        elif stage == "sampler":
-            line = f"sampler  starting {info['sampler']}"
-        elif stage == "sampling":
-            line = (f"sampling [{self._bar(info['k'], info['k_target'])}] {info['k']}/"
-                    f"{info['k_target']} valid, {info['tried']}/{info['n_max']} tried")
+        elif isinstance(event, events.SamplerStart):
+            line = f"sampler  starting {event.sampler}"
+        elif isinstance(event, events.Sampling):
+            line = (f"sampling [{self._bar(event.k, event.k_target)}] {event.k}/"
+                    f"{event.k_target} valid, {event.tried}/{event.n_max} tried")
+        elif isinstance(event, events.Mcmc):
+            line = (f"mcmc     [{self._bar(event.done, event.total)}] {event.done}/"
+                    f"{event.total} rendered ({event.considered} considered), "
+                    f"loss {event.start_loss:.4g} -> {event.best_loss:.4g}")
+        elif isinstance(event, events.Budget):
+            line = (f"budget   {event.used_s:.0f} of {event.budget_s:.0f} worker-seconds"
+                    " used: ending the stage")
         else:
-            line = (f"mcmc     [{self._bar(info['done'], info['total'])}] {info['done']}/"
-                    f"{info['total']} rendered ({info.get('considered', info['done'])}"
-                    f" considered), loss {info['start_loss']:.4g} -> {info['best_loss']:.4g}")
+            return
         self.show(line, line.split("[")[0] != self.last.split("[")[0], 5.0)
 
     def show(self, line: str, new: bool, every_s: float) -> None:

@@ -69,7 +69,10 @@ def _multipart(image: Path, spec: str) -> tuple[bytes, str]:
 
 
 def _follow(args: argparse.Namespace, job_id: str) -> dict[str, Any]:
+    import msgspec
+
     from matfarm.commands.run import Bars
+    from matfarm.jobs import events
 
     bars = Bars()
     with _call(args, "GET", f"/v1/jobs/{job_id}/events") as resp:
@@ -78,9 +81,12 @@ def _follow(args: argparse.Namespace, job_id: str) -> dict[str, Any]:
             line = raw.decode().rstrip("\n")
             if line.startswith("event: "):
                 stage = line[7:]
-            elif line.startswith("data: ") and stage in ("sampling", "mcmc", "library",
-                                                         "sampler"):
-                bars(stage, json.loads(line[6:]))
+            elif line.startswith("data: ") and stage is not None:
+                try:
+                    event = events.decode(stage, json.loads(line[6:]))
+                except (ValueError, msgspec.ValidationError):
+                    continue  # a stage or field this client does not know: not shown
+                bars(event)
     bars.end()
     with _call(args, "GET", f"/v1/jobs/{job_id}") as resp:
         return json.loads(resp.read())

@@ -210,9 +210,9 @@ def test_interrupted_build_resumes_to_the_same_library(built, inputs, cache, tmp
     async def interrupted():
         task = None
 
-        def progress(stage, info):
-            if info.get("state") == "done" and not first:
-                first.append(info["item"])
+        def progress(event):
+            if getattr(event, "state", None) == "done" and not first:
+                first.append(event.item)
                 task.cancel()
 
         task = asyncio.ensure_future(build_library(_paths(inputs), SPEC, farm, out, progress))

@@ -81,8 +81,8 @@ def test_pools_are_placed_by_resources_and_survive_a_node_removed_mid_job(cluste
     async def disturbed():
         hit = asyncio.Event()
 
-        def progress(stage, info):
-            if stage == "sampling" and info["tried"] >= 2:
+        def progress(event):
+            if event.stage == "sampling" and event.tried >= 2:
                 hit.set()
 
         job = asyncio.ensure_future(run_job(image, SPEC, farm, tmp_path / "b", progress))

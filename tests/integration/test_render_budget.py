@@ -88,7 +88,7 @@ def test_a_spent_batch_skips_the_items_it_has_not_started(tmp_path):
     items = [(f"i{i}", work(f"i{i}")) for i in range(6)]
     ledger = Ledger(tmp_path)
     seen = []
-    outcome = asyncio.run(run_items(items, ledger, 2, lambda s, info: seen.append(info),
+    outcome = asyncio.run(run_items(items, ledger, 2, lambda e: seen.append(e.fields()),
                                     spent=lambda: used["s"] >= 3.0))
     # two at a time: i0, i1 (2 s), then i2, i3 (4 s: over), the rest skipped
     assert started == ["i0", "i1", "i2", "i3"]

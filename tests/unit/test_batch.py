@@ -55,7 +55,7 @@ def test_one_failing_item_does_not_stop_the_others(tmp_path):
              ("bad", work("bad", InputError("unreadable"))),
              ("bug", work("bug", ZeroDivisionError("x"))), ("ok2", work("ok2"))]
     seen = []
-    out = asyncio.run(run_items(items, ledger, 2, lambda s, i: seen.append(i)))
+    out = asyncio.run(run_items(items, ledger, 2, lambda e: seen.append(e.fields())))
     assert (out.total, out.done, out.failed, out.resumed) == (5, 3, 2, 1)
     assert "done-before" not in ran
     assert ledger.entries["bad"]["error"] == "unreadable"
