@@ -46,11 +46,11 @@ sys.path.insert(0, str(ROOT))
 from matfarm.actors.pool import PoolStats, RayRenderPool  # noqa: E402
 from matfarm.actors.scorer import LocalScorer  # noqa: E402
 from matfarm.cluster.connect import ClusterSettings, connect, disconnect  # noqa: E402
+from matfarm.jobs.inputs import prepare_input  # noqa: E402
 from matfarm.jobs.library_index import build_index  # noqa: E402
 from matfarm.jobs.mcmc import mcmc_stage  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
 from matfarm.jobs.pipeline import sample_stage  # noqa: E402
-from matfarm.jobs.run import prepare_input  # noqa: E402
 from matfarm.samplers.base import SampleRequest  # noqa: E402
 from matfarm.samplers.library import LibrarySampler  # noqa: E402
 from matfarm.workers.protocol import RenderResult  # noqa: E402

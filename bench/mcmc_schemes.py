@@ -46,10 +46,11 @@ from matfarm.actors.scorer import LocalScorer  # noqa: E402
 from matfarm.cluster.connect import ClusterSettings, connect, disconnect  # noqa: E402
 from matfarm.jobs import events  # noqa: E402
 from matfarm.jobs.colour_fit import fit_index  # noqa: E402
+from matfarm.jobs.inputs import prepare_input  # noqa: E402
 from matfarm.jobs.library_index import build_index  # noqa: E402
 from matfarm.jobs.mcmc import AtSize, mcmc_stage  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
-from matfarm.jobs.run import choose_metric, prepare_input  # noqa: E402
+from matfarm.jobs.run import choose_metric  # noqa: E402
 from matfarm.samplers.library import LibrarySampler  # noqa: E402
 from matfarm.workers.studio import PRESETS, RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import WorkerSettings  # noqa: E402

@@ -59,8 +59,7 @@ from matfarm.jobs.events import Progress, quiet
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.library_index import library_renders
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.outputs import RunFolder
-from matfarm.jobs.run import run_job
+from matfarm.jobs.run import run_pipeline
 from matfarm.workers.protocol import AssetInfo, RenderRequest, RenderResult
 from matfarm.workers.studio import RenderSettings
 
@@ -326,7 +325,8 @@ def _work(ctx: _Ctx, p: Planned) -> Any:
 
 async def _image_item(ctx: _Ctx, p: Planned, farm: Farm) -> dict[str, Any]:
     run_dir = ctx.out / META / "runs" / p.item.id
-    result = await run_job(p.item.path, ctx.spec.job, farm, run_dir)
+    run = await run_pipeline(p.item.path, ctx.spec.job, farm, run_dir)
+    result = run.result
     if result.best is None:
         raise InputError(f"no valid candidate among {result.n} tried")
     best = result.best
@@ -335,7 +335,7 @@ async def _image_item(ctx: _Ctx, p: Planned, farm: Farm) -> dict[str, Any]:
              "improvement": best.improvement, "origin": best.origin, "seed": ctx.spec.job.seed,
              "n": result.n, "k": result.k, "mcmc_iters": ctx.spec.job.mcmc_iters,
              "run": (run_dir.relative_to(ctx.out)).as_posix(), "matfarm_version": __version__}
-    source = RunFolder(run_dir).best_program.read_text(encoding="utf-8")
+    source = run.outputs.best_program
     res = await _export(ctx, farm.pool, p, p.name, source, _description(p.name, facts))
     if not res.valid:
         raise InputError(f"the best material did not export: {res.error_kind}: {res.reason}")

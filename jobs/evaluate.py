@@ -45,10 +45,10 @@ from matfarm.jobs.batch import (
 from matfarm.jobs.budget import exhausted as budget_spent
 from matfarm.jobs.events import Progress, quiet
 from matfarm.jobs.farm import Farm
+from matfarm.jobs.inputs import prepare_input
 from matfarm.jobs.models import JobSpec
-from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
-from matfarm.jobs.run import prepare_input, run_job
+from matfarm.jobs.run import run_pipeline
 from matfarm.workers.protocol import RenderRequest
 
 PROTOCOLS = {"paper": (50, 20), "tight": (20, 4)}
@@ -242,13 +242,13 @@ class Evaluation:
             kept = KeptRenders(farm.pool, folder / ".renders")  # kept for a resume
             farm.pool = kept
             try:
-                result = await run_job(item.path, config.spec, farm, folder)
+                run = await run_pipeline(item.path, config.spec, farm, folder)
             except MatfarmError:
                 shutil.rmtree(folder / ".renders", ignore_errors=True)
                 _remove_if_empty(folder)
                 raise
         shutil.rmtree(folder / ".renders", ignore_errors=True)
-        target = (folder / "input.jpg").read_bytes()
+        result, outputs = run.result, run.outputs
         entry: dict[str, Any] = {
             "config": config.name, "id": item.id, "n": result.n, "k": result.k,
             "correctness": result.correctness, "metric": result.metric,
@@ -259,10 +259,7 @@ class Evaluation:
             return {**entry, "valid": False}
         ranked = sorted((c for c in result.candidates if c.loss is not None),
                         key=lambda c: c.loss)
-        files = RunFolder(folder)
-        selected = files.candidate(result.selected, ".jpg").read_bytes()
-        best = files.best_render.read_bytes()
-        scores = await self.score(target, [best, selected])
+        scores = await self.score(outputs.input_jpeg, [outputs.best_jpeg, outputs.selected_jpeg])
         return {**entry, "valid": True, "selected_loss": result.best.selected_loss,
                 "best_loss": result.best.loss, "improvement": result.best.improvement,
                 "best_origin": result.best.origin, "mcmc": len(result.mcmc),

@@ -11,10 +11,9 @@ from __future__ import annotations
 
 import asyncio
 import functools
-import io
 import time
 import uuid
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -22,13 +21,13 @@ import msgspec
 
 from matfarm import __version__
 from matfarm.actors.pool import RenderPool
-from matfarm.errors import InputError
 from matfarm.jobs import events
 from matfarm.jobs.budget import RenderBudget
 from matfarm.jobs.budget import report as budget_report
 from matfarm.jobs.colour_fit import fit_index
 from matfarm.jobs.events import Progress
 from matfarm.jobs.farm import Farm
+from matfarm.jobs.inputs import PreparedInput, RunOutputs
 from matfarm.jobs.library_index import build_index
 from matfarm.jobs.mcmc import AtSize, Refinement, mcmc_stage
 from matfarm.jobs.models import Best, FitRecord, JobResult, JobSpec
@@ -41,29 +40,6 @@ from matfarm.samplers.registry import model_factory
 from matfarm.workers.protocol import AssetInfo, RenderRequest
 from matfarm.workers.studio import RenderSettings
 
-INPUT_SIZE = 512
-
-
-def prepare_input(path: Path) -> bytes:
-    """The input image centre-cropped to a square and resized to 512x512, as JPEG bytes.
-
-    Raises:
-        InputError: The file is missing, not an image, or too small to be a texture.
-    """
-    from PIL import Image
-
-    from matfarm.scoring.images import load_image, square_resize
-
-    image = load_image(path)
-    if min(image.shape[-2:]) < 32:
-        raise InputError(f"{path}: image is {image.shape[-1]}x{image.shape[-2]};"
-                         " at least 32x32 is needed")
-    square = square_resize(image[None], INPUT_SIZE)[0]
-    pixels = (square.permute(1, 2, 0).numpy() * 255.0 + 0.5).clip(0, 255).astype("uint8")
-    buf = io.BytesIO()
-    Image.fromarray(pixels).save(buf, "JPEG", quality=95)
-    return buf.getvalue()
-
 
 def choose_metric(name: str, cfg: Any = None) -> str:
     """``auto`` -> ``style`` when its VGG19 weights are present, else ``appearance``."""
@@ -75,20 +51,38 @@ def choose_metric(name: str, cfg: Any = None) -> str:
 async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
                   progress: Progress = events.quiet) -> JobResult:
     """Run the pipeline on ``image`` and write the output directory ``out``."""
+    return (await run_pipeline(image, spec, farm, out, progress)).result
+
+
+@dataclass(frozen=True)
+class Run:
+    """A finished run: its result (``result.json``) and the outputs it produced."""
+
+    result: JobResult
+    outputs: RunOutputs
+
+
+async def run_pipeline(image: Path | PreparedInput, spec: JobSpec, farm: Farm, out: Path,
+                       progress: Progress = events.quiet) -> Run:
+    """Run the pipeline on ``image`` (a path, or an input the caller prepared once) and
+    write the output directory ``out``; the result and the images and program it wrote."""
     spec.check()
     if farm.render_budget_s and not isinstance(farm.pool, RenderBudget):
         farm = replace(farm, pool=RenderBudget(farm.pool, farm.render_budget_s, lambda u, b:
                                                progress(events.Budget(used_s=round(u, 3),
                                                                       budget_s=b))))
     t_start = time.monotonic()
-    target = await asyncio.to_thread(prepare_input, image)
+    if not isinstance(image, PreparedInput):
+        image = await asyncio.to_thread(PreparedInput.of, image)
+    target = image.jpeg
     out.mkdir(parents=True, exist_ok=True)
     RunFolder(out).input.write_bytes(target)
     settings = farm.settings_for(spec.preset)
     metric = choose_metric(spec.metric, farm.scoring())
     scorer = await _make_scorer(farm, metric, target)
     try:
-        return await _run(image, spec, farm, out, progress, target, settings, scorer, t_start)
+        return await _run(image.path, spec, farm, out, progress, target, settings, scorer,
+                          t_start)
     finally:
         _close(scorer)
 
@@ -112,7 +106,7 @@ async def _make_scorer(farm: Farm, metric: str, target: bytes) -> Any:
 
 async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Progress,
                target: bytes, settings: RenderSettings, scorer: Any,
-               t_start: float) -> JobResult:
+               t_start: float) -> Run:
     timings: dict[str, float] = {}
     fits: list[FitRecord] = []
     t0 = time.monotonic()
@@ -150,13 +144,15 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
     timings["sampling_render"] = sampling.render_s
     refinement = Refinement()
     best = None
+    outputs = RunOutputs(input_jpeg=target)
     if sampling.selected is not None:
         chosen = sampling.tried[sampling.selected]
         if spec.mcmc_iters:
             refinement = await _refine(spec, chosen, farm, scorer, settings, progress)
             timings["mcmc"] = refinement.wall_s
         t0 = time.monotonic()
-        best = await _write_best(out, chosen, refinement, farm.pool, settings)
+        best, outputs = await _write_best(out, chosen, refinement, farm.pool, settings,
+                                          outputs)
         timings["export"] = time.monotonic() - t0
     _write_candidates(out, sampling)
     if spec.export_top and sampling.selected is not None:
@@ -172,7 +168,7 @@ async def _run(image: Path, spec: JobSpec, farm: Farm, out: Path, progress: Prog
                        mcmc_stats=refinement.stats() if spec.mcmc_iters and best else None,
                        **_budget_fields(farm.pool))
     RunFolder(out).result.write_bytes(msgspec.json.format(msgspec.json.encode(result)) + b"\n")
-    return result
+    return Run(result, outputs)
 
 
 async def _refine(spec: JobSpec, chosen: Tried, farm: Farm, scorer: Any,
@@ -184,7 +180,7 @@ async def _refine(spec: JobSpec, chosen: Tried, farm: Farm, scorer: Any,
 
 
 async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: RenderPool,
-                      settings: RenderSettings) -> Best:
+                      settings: RenderSettings, outputs: RunOutputs) -> tuple[Best, RunOutputs]:
     improved = refinement.best_graph is not None and refinement.best_origin.startswith("mcmc")
     graph = refinement.best_graph if improved else chosen.result.graph
     loss = refinement.best_loss if improved else chosen.record.loss
@@ -203,9 +199,11 @@ async def _write_best(out: Path, chosen: Any, refinement: Refinement, pool: Rend
     if res.blend:
         files.best_blend.write_bytes(res.blend)
     selected = chosen.record.loss
-    return Best(loss=loss, origin=origin, selected_loss=selected,
+    best = Best(loss=loss, origin=origin, selected_loss=selected,
                 improvement=(1.0 - loss / selected) if selected else 0.0,
                 vlmaterial_approximations=notes)
+    return best, replace(outputs, selected_jpeg=chosen.result.jpeg, best_jpeg=jpeg,
+                         best_program=named)
 
 
 def _export_request(source: str, name: str, about: str,

@@ -25,7 +25,7 @@ def main() -> None:
     import torch
     import transformers
 
-    from matfarm.jobs.run import prepare_input
+    from matfarm.jobs.inputs import prepare_input
     from matfarm.samplers.checkpoint import apply_checkpoint, load_base
     from matfarm.samplers.generation import GenParams
     from matfarm.samplers.hf import HFSampler, HFSettings

@@ -186,8 +186,9 @@ def _farm(args: argparse.Namespace, settings: Any, jobs: int = 1) -> tuple[Any, 
 
 def run(args: argparse.Namespace) -> int:
     """Run one job; 0 on success, 1 when no candidate was valid, 2 on bad input."""
+    from matfarm.jobs.inputs import PreparedInput
     from matfarm.jobs.models import JobSpec
-    from matfarm.jobs.run import prepare_input, run_job
+    from matfarm.jobs.run import run_job
     from matfarm.workers.studio import PRESETS
 
     out = args.out or Path("out") / f"run-{args.image.stem}"
@@ -203,7 +204,7 @@ def run(args: argparse.Namespace) -> int:
                        sampling=args.sampling, temperature=args.temperature,
                        top_k=args.top_k, top_p=args.top_p,
                        max_tokens=args.max_tokens).check()
-        prepare_input(args.image)  # a bad image fails here, before any worker starts
+        image = PreparedInput.of(args.image)  # a bad image fails here, before any worker
         if args.workers is not None and args.workers < 1:
             raise MatfarmError("--workers must be at least 1")
         if args.openai_dialect and args.sampler != "openai":
@@ -219,7 +220,7 @@ def run(args: argparse.Namespace) -> int:
     farm, stop = _farm(args, PRESETS[spec.preset])
     bars = Bars()
     try:
-        result = asyncio.run(run_job(args.image, spec, farm, out, bars))
+        result = asyncio.run(run_job(image, spec, farm, out, bars))
     except MatfarmError as err:
         bars.end()
         sys.stderr.write(f"matfarm run: {err}\n")

@@ -16,7 +16,7 @@ import pytest
 import torch
 
 from matfarm.errors import InputError
-from matfarm.jobs.run import prepare_input
+from matfarm.jobs.inputs import prepare_input
 from matfarm.samplers.base import SampleRequest
 from matfarm.samplers.checkpoint import PROVENANCE, apply_checkpoint, load_base
 from matfarm.samplers.generation import GenParams
