@@ -41,11 +41,11 @@ from matfarm.api.runner import artifact_names
 from matfarm.api.uploads import UploadLimits, check_image
 from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs.batches import KINDS, batch_spec, job_specs, with_job_specs
+from matfarm.jobs.counters import RENDER_BUCKETS
 from matfarm.jobs.keys import PRIORITIES
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.outputs import downloadable
 from matfarm.jobs.store import (
-    RENDER_BUCKETS,
     STATES,
     TERMINAL,
     JobLimitError,

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The Redis job store and queue: job records, priority queues on streams, progress events,
-checkpoints, API tokens (and per-address counts of failed token lookups), runner heartbeats
-and counters.
+"""The Redis job store and queue: job records, priority queues on streams, progress events and
+checkpoints here; API tokens and per-address counts of failed token lookups
+(:mod:`matfarm.jobs.tokens`), runner heartbeats, the pool size and autoscaling bounds
+(:mod:`matfarm.jobs.fleet`) and counters (:mod:`matfarm.jobs.counters`) in parts of their own
+that :class:`JobStore` combines.
 
 Keys come from :mod:`matfarm.jobs.keys`. The queue is one stream per priority read by the
 consumer group ``runners`` (at-least-once): a runner acknowledges a job when it has ended; one
@@ -15,8 +17,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
-import secrets
 import shutil
 import time
 import uuid
@@ -28,14 +28,14 @@ import msgspec
 
 from matfarm.errors import InputError, MatfarmError
 from matfarm.jobs import events, keys
+from matfarm.jobs.counters import Counters
+from matfarm.jobs.fleet import Fleet
 from matfarm.jobs.models import JobSpec
+from matfarm.jobs.tokens import Tokens
 
 STATES = ("queued", "running", "done", "failed", "cancelled")
 TERMINAL = ("done", "failed", "cancelled")
-ROLES = ("user", "operator")
-RENDER_BUCKETS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0)
 """Render-latency histogram bucket bounds (seconds)."""
-AUTOSCALE_TIMES = ("up_cooldown_s", "down_cooldown_s", "idle_s", "target_wait_s")
 """The autoscaling settings that are durations (seconds)."""
 EVENTS_MAX = 20000
 
@@ -81,8 +81,10 @@ class JobLimitError(MatfarmError):
     """The owner already has as many unfinished jobs as one owner may (the API's 429)."""
 
 
-class JobStore:
-    """See the module docstring."""
+class JobStore(Tokens, Fleet, Counters):
+    """See the module docstring. Tokens (``jobs.tokens``), the fleet of runners and its
+    pool size (``jobs.fleet``) and the counters (``jobs.counters``) are parts of their own on
+    the same Redis client."""
 
     def __init__(self, client: Any, artifacts: Path, retention_s: float = 30 * 86400,
                  reclaim_ms: int = 30000, user_jobs: int = 0) -> None:
@@ -346,128 +348,3 @@ class JobStore:
             lag = next((g.get("lag") for g in groups if g["name"] == keys.GROUP.encode()), 0)
             depth[p] = int(lag or 0)
         return depth
-
-    # -- tokens -----------------------------------------------------------------------------
-
-    def create_token(self, name: str, role: str) -> str:
-        """A new API token for ``name`` (only its SHA-256 is stored)."""
-        if role not in ROLES:
-            raise InputError(f"role must be one of {', '.join(ROLES)}")
-        if not name or not all(c.isalnum() or c in "-_." for c in name) or len(name) > 64:
-            raise InputError("a token name is 1-64 letters, digits, '-', '_' or '.'")
-        token = "mf_" + secrets.token_urlsafe(32)
-        self.r.hset(keys.token(_digest(token)), mapping={"owner": name, "role": role,
-                                                         "created": str(time.time())})
-        return token
-
-    def lookup_token(self, token: str) -> tuple[str, str] | None:
-        """(owner, role) for a token, or None."""
-        if not token or len(token) > 200:
-            return None
-        found = self.r.hmget(keys.token(_digest(token)), ["owner", "role"])
-        return (found[0].decode(), found[1].decode()) if found[0] else None
-
-    def auth_blocked(self, client: str, limit: int) -> int | None:
-        """Seconds until ``client`` (an address) may present tokens again, or None while it
-        has failed fewer than ``limit`` times in its current window (``limit`` 0: no limit)."""
-        if limit <= 0:
-            return None
-        key = keys.auth_failures(_digest(client))
-        pipe = self.r.pipeline(transaction=False)
-        pipe.get(key)
-        pipe.pttl(key)
-        count, ttl_ms = pipe.execute()
-        if count is None or int(count) < limit or ttl_ms < 0:
-            return None
-        return max(1, math.ceil(ttl_ms / 1000))
-
-    def auth_failure(self, client: str, window_s: int, pipe: Any = None) -> int | None:
-        """Count a failed token lookup from ``client``; the failures in its window (None when
-        ``pipe`` is given: the caller executes it). The first failure opens a fixed window of
-        ``window_s`` seconds; the count goes when the window ends."""
-        key = keys.auth_failures(_digest(client))
-        target = pipe if pipe is not None else self.r.pipeline()
-        target.set(key, 0, ex=max(1, int(window_s)), nx=True)
-        target.incr(key)
-        target.pttl(key)
-        if pipe is not None:
-            return None
-        _, count, ttl_ms = target.execute()
-        if ttl_ms == -1:  # the window ended between SET and INCR (Redis < 7): reopen it
-            self.r.expire(key, max(1, int(window_s)))
-        return int(count)
-
-    # -- runners, pool size and counters ----------------------------------------------------
-
-    def heartbeat(self, runner_id: str, info: dict[str, Any], ttl_s: int = 15) -> None:
-        """A runner is alive (``info``: pool size, busy workers, jobs)."""
-        self.r.set(keys.runner(runner_id), json.dumps(info), ex=ttl_s)
-
-    def runners(self) -> list[dict[str, Any]]:
-        """Live runners' heartbeats."""
-        out = []
-        for key in self.r.scan_iter(keys.runners_pattern()):
-            raw = self.r.get(key)
-            if raw:
-                out.append({"id": key.decode().rsplit(":", 1)[1], **json.loads(raw)})
-        return out
-
-    def set_pool_target(self, workers: int) -> None:
-        """Ask the runners for this many render workers."""
-        self.r.set(keys.pool_target(), str(workers))
-
-    def pool_target(self) -> int | None:
-        """The render-pool size operators asked for, if any."""
-        raw = self.r.get(keys.pool_target())
-        return int(raw) if raw else None
-
-    def set_autoscale(self, pool: str, cfg: Any) -> None:
-        """Store a pool's autoscaling bounds and pace (an ``AutoscaleConfig``, checked)."""
-        from dataclasses import asdict
-
-        from matfarm.cluster.autoscale import MAX_WORKERS, POOLS
-
-        if pool not in POOLS:
-            raise InputError(f"pool must be one of {', '.join(POOLS)}")
-        if not 1 <= cfg.min_workers <= cfg.max_workers <= MAX_WORKERS:
-            raise InputError(f"autoscaling needs 1 <= min <= max <= {MAX_WORKERS}")
-        if not all(0 <= getattr(cfg, f) <= 86400 for f in AUTOSCALE_TIMES) or \
-                not 1 <= cfg.down_step <= MAX_WORKERS:
-            raise InputError("cooldowns are 0..86400 s and down_step 1..1024")
-        self.r.hset(keys.autoscale(pool), mapping={k: json.dumps(v)
-                                                   for k, v in asdict(cfg).items()})
-
-    def autoscale(self, pool: str) -> Any:
-        """A pool's ``AutoscaleConfig``, or None when none was set."""
-        from matfarm.cluster.autoscale import POOLS, AutoscaleConfig
-
-        if pool not in POOLS:
-            return None
-        raw = self.r.hgetall(keys.autoscale(pool))
-        if not raw:
-            return None
-        known = AutoscaleConfig.__dataclass_fields__
-        return AutoscaleConfig(**{k.decode(): json.loads(v) for k, v in raw.items()
-                                  if k.decode() in known})
-
-    def count(self, name: str, by: float = 1.0) -> None:
-        """Add to a counter."""
-        self.r.hincrbyfloat(keys.metrics(), name, by)
-
-    def observe_render(self, seconds: float) -> None:
-        """One render's latency into the histogram."""
-        pipe = self.r.pipeline()
-        for bound in RENDER_BUCKETS:
-            if seconds <= bound:
-                pipe.hincrby(keys.metrics(), f"render_bucket:{bound}", 1)
-        pipe.hincrby(keys.metrics(), "render_bucket:+Inf", 1)
-        pipe.hincrbyfloat(keys.metrics(), "render_seconds_sum", seconds)
-        pipe.execute()
-
-    def counters(self) -> dict[str, float]:
-        """Every counter."""
-        return {k.decode(): float(v) for k, v in self.r.hgetall(keys.metrics()).items()}
-
-
-def _digest(token: str) -> str:
-    return hashlib.sha256(token.encode()).hexdigest()
