@@ -48,9 +48,10 @@ def choose_metric(name: str, cfg: Any = None) -> str:
     return choose(name, cfg)
 
 
-async def run_job(image: Path, spec: JobSpec, farm: Farm, out: Path,
+async def run_job(image: Path | PreparedInput, spec: JobSpec, farm: Farm, out: Path,
                   progress: Progress = events.quiet) -> JobResult:
-    """Run the pipeline on ``image`` and write the output directory ``out``."""
+    """Run the pipeline on ``image`` (a path or a prepared input) and write the output
+    directory ``out``; its result (:func:`run_pipeline` also gives the outputs)."""
     return (await run_pipeline(image, spec, farm, out, progress)).result
 
 
