@@ -51,7 +51,7 @@ def build_farm(settings: Settings, plan: FarmPlan) -> tuple[Farm, Stop]:
     """The farm of one command: an in-process pool (``plan.local``) or a Ray pool on the
     embedded (or ``MATFARM_RAY_ADDRESS``) cluster, scorers and samplers to match."""
     from matfarm.actors.pool import LocalRenderPool, RayRenderPool
-    from matfarm.actors.scorer import LocalScorer, RayScorer
+    from matfarm.actors.scorer import LocalScorer
     from matfarm.cluster.resources import worker_plan
     from matfarm.jobs.farm import Farm
     from matfarm.scoring.config import ScoringConfig
@@ -68,17 +68,28 @@ def build_farm(settings: Settings, plan: FarmPlan) -> tuple[Farm, Stop]:
         return Farm(LocalRenderPool(workers, wsettings),
                     lambda m, t: LocalScorer(m, t, scoring), cache, render, settings=settings,
                     gpus=torch.cuda.is_available(), threads=threads), None
-    from matfarm.actors.sampler import SamplerPool
     from matfarm.cluster.connect import ClusterSettings, connect, disconnect
 
     info = connect(ClusterSettings(address=settings.ray_address, render_slots=workers,
                                    scorer_slots=plan.jobs + 1))
-    replicas = plan.sampler_replicas or settings.sampler_replicas
     pool = RayRenderPool(workers, wsettings, render_threads=threads)
-    return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, render,
-                make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=settings,
-                gpus=info.resources.get("GPU", 0) > 0, resources=info.resources,
-                threads=threads), disconnect if info.started else None
+    return _ray_farm(pool, settings, info.resources, threads, render,
+                     plan.sampler_replicas), disconnect if info.started else None
+
+
+def _ray_farm(pool: object, settings: Settings, resources: dict[str, float], threads: int,
+              render: RenderSettings | None = None, replicas: int | None = None) -> Farm:
+    """A farm on Ray: scorer actors, sampler replicas (``replicas``, else the settings')."""
+    from matfarm.actors.sampler import SamplerPool
+    from matfarm.actors.scorer import RayScorer
+    from matfarm.jobs.farm import Farm
+    from matfarm.scoring.config import ScoringConfig
+
+    scoring = ScoringConfig.from_settings(settings)
+    replicas = replicas or settings.sampler_replicas
+    return Farm(pool, lambda m, t: RayScorer(m, t, scoring), Path(settings.cache_dir).expanduser(),
+                render, make_sampler=lambda f, o: SamplerPool(f, replicas, o), settings=settings,
+                gpus=resources.get("GPU", 0) > 0, resources=resources, threads=threads)
 
 
 def build_runner(settings: Settings, store: JobStore, plan: FarmPlan,
@@ -86,14 +97,10 @@ def build_runner(settings: Settings, store: JobStore, plan: FarmPlan,
     """The service's runner: one shared Ray render pool (the store's pool target, else
     ``plan.workers``) that every job of ``plan.jobs`` at once takes a view of."""
     from matfarm.actors.pool import RayRenderPool
-    from matfarm.actors.sampler import SamplerPool
-    from matfarm.actors.scorer import RayScorer
     from matfarm.actors.shared import SharedPool
     from matfarm.api.runner import Runner
     from matfarm.cluster.connect import ClusterSettings, connect
     from matfarm.cluster.resources import worker_plan
-    from matfarm.jobs.farm import Farm
-    from matfarm.scoring.config import ScoringConfig
     from matfarm.workers.isolation import resolve as resolve_isolation
     from matfarm.workers.studio import RenderSettings
     from matfarm.workers.supervisor import WorkerSettings
@@ -111,14 +118,9 @@ def build_runner(settings: Settings, store: JobStore, plan: FarmPlan,
         wsettings = replace(wsettings, isolation=resolve_isolation(settings.isolation))
     # One CPU reserved per worker, so operators can grow the pool to the cluster's CPUs.
     shared = SharedPool(RayRenderPool(workers, wsettings, render_threads=1))
-    cache = Path(settings.cache_dir).expanduser()
-    gpus = info.resources.get("GPU", 0) > 0
-    scoring = ScoringConfig.from_settings(settings)
 
     def make_farm(pool: object) -> Farm:
-        return Farm(pool, lambda m, t: RayScorer(m, t, scoring), cache, None,
-                    make_sampler=lambda f, o: SamplerPool(f, settings.sampler_replicas, o),
-                    settings=settings, gpus=gpus, threads=threads, resources=info.resources)
+        return _ray_farm(pool, settings, info.resources, threads)
 
     return Runner(store, shared, make_farm, plan.jobs, runner_id,
                   isolation=wsettings.isolation, render_budget_s=settings.job_render_budget_s,
