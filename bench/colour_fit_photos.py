@@ -23,6 +23,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from PIL import Image, ImageDraw
 
@@ -66,6 +67,42 @@ def _tile(path: Path, caption: str) -> Image.Image:
     return tile
 
 
+def _photo_rows(photo: Path, args: argparse.Namespace, farm: Any) -> tuple[list, list]:
+    """One photo without and with colour fitting: the two JSON rows and the sheet's tiles
+    (the input, then each run's best render)."""
+    rows, tiles = [], []
+    for fit in (False, True):
+        spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.iters, colour_fit=fit)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp)
+            row = {"photo": photo.name, **_run(photo, spec, farm, out)}
+            if not tiles:
+                tiles.append(_tile(out / "input.jpg", photo.stem.split("__")[-1]))
+            if (out / "best.jpg").exists():
+                tiles.append(_tile(out / "best.jpg", f"{row['origin'].split(':')[1]}"
+                                                     f" dE {row['lab_distance']:.1f}"))
+        print(json.dumps(row), flush=True)
+        rows.append(row)
+    return rows, tiles
+
+
+def _print_means(rows: list[dict]) -> None:
+    for fit in (False, True):
+        mine = [r for r in rows if r["colour_fit"] == fit and "lab_distance" in r]
+        if mine:
+            print(json.dumps({"colour_fit": fit, "photos": len(mine),
+                              **{f"mean_{key}": statistics.mean(r[key] for r in mine)
+                                 for key in ("lab_distance", "selected_loss", "final_loss")}}))
+
+
+def _save_sheet(path: Path, sheet_rows: list[list[Image.Image]]) -> None:
+    sheet = Image.new("RGB", (3 * TILE, TILE * len(sheet_rows)), (40, 40, 40))
+    for y, tiles in enumerate(sheet_rows):
+        for x, tile in enumerate(tiles):
+            sheet.paste(tile, (x * TILE, y * TILE))
+    sheet.save(path, quality=88)
+
+
 def main() -> None:
     """Run every photo both ways; print one JSON row per run and the means."""
     ap = argparse.ArgumentParser()
@@ -80,46 +117,21 @@ def main() -> None:
     settings = RenderSettings(threads=1)
     farm, _ = build_farm(load_settings(), FarmPlan(workers=args.workers, local=True,
                                                    render=settings))
-    pool = farm.pool
     rows, sheet_rows = [], []
     try:
         for photo in args.photos:
-            tiles = []
-            for fit in (False, True):
-                spec = JobSpec(n=args.n, k=args.k, mcmc_iters=args.iters, colour_fit=fit)
-                with tempfile.TemporaryDirectory() as tmp:
-                    out = Path(tmp)
-                    row = {"photo": photo.name, **_run(photo, spec, farm, out)}
-                    if not tiles:
-                        tiles.append(_tile(out / "input.jpg", photo.stem.split("__")[-1]))
-                    if (out / "best.jpg").exists():
-                        tiles.append(_tile(out / "best.jpg", f"{row['origin'].split(':')[1]}"
-                                                             f" dE {row['lab_distance']:.1f}"))
-                print(json.dumps(row), flush=True)
-                rows.append(row)
+            photo_rows, tiles = _photo_rows(photo, args, farm)
+            rows += photo_rows
             sheet_rows.append(tiles)
     finally:
-        pool.close()
-    for fit in (False, True):
-        mine = [r for r in rows if r["colour_fit"] == fit and "lab_distance" in r]
-        if mine:
-            print(json.dumps({"colour_fit": fit, "photos": len(mine),
-                              "mean_lab_distance": statistics.mean(r["lab_distance"]
-                                                                   for r in mine),
-                              "mean_selected_loss": statistics.mean(r["selected_loss"]
-                                                                    for r in mine),
-                              "mean_final_loss": statistics.mean(r["final_loss"]
-                                                                 for r in mine)}))
+        farm.pool.close()
+    _print_means(rows)
     if args.out:
         with args.out.open("a") as f:
             for r in rows:
                 f.write(json.dumps(r) + "\n")
     if args.sheet and sheet_rows:
-        sheet = Image.new("RGB", (3 * TILE, TILE * len(sheet_rows)), (40, 40, 40))
-        for y, tiles in enumerate(sheet_rows):
-            for x, tile in enumerate(tiles):
-                sheet.paste(tile, (x * TILE, y * TILE))
-        sheet.save(args.sheet, quality=88)
+        _save_sheet(args.sheet, sheet_rows)
 
 
 if __name__ == "__main__":

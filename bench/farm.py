@@ -169,23 +169,9 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
     spec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, seed=1)
     rows, start = {}, None
     # farm-1 first: its candidates carry graphs, and every approach refines that same start
-    approaches = [("farm-1", 1, 1, 0, True), ("paper", None, 1, 0, True),
-                  ("farm-1x1", 1, 1, 1, False), (f"farm-{cpus}x1", cpus, 1, 1, False),
-                  (f"farm-{cpus}x1-b{cpus}", cpus, cpus, 1, True)]
-    if args.approaches:
-        wanted = args.approaches.split(",")
-        unknown = set(wanted) - {a[0] for a in approaches}
-        if unknown:
-            ap.error(f"unknown approaches {sorted(unknown)}; known: {[a[0] for a in approaches]}")
-        approaches = [a for a in approaches if a[0] in wanted]
-    for name, workers, batch, threads, mcmc in approaches:
+    for name, workers, batch, threads, mcmc in _approaches(ap, args.approaches, cpus):
         settings = base.replace(threads=threads)
-        if workers is None:
-            pools = (FreshProcessPool(settings), FreshProcessPool(settings, extra=1))
-        else:
-            pool = RayRenderPool(workers, WorkerSettings(render=settings),
-                                 render_threads=max(threads, 1))
-            pools = (pool, pool)
+        pools = _pools(workers, settings, threads)
         samp, samp_s = asyncio.run(_sampling(pools[0], sampler, spec, target, scorer, settings))
         if start is None:
             start = samp
@@ -197,19 +183,8 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
         rows[("sampling", name)] = row
         if mcmc and args.iters and chosen is not None and chosen.result.graph is not None:
             mspec = JobSpec(n=args.n, k=args.n, mcmc_iters=args.iters, mcmc_batch=batch, seed=1)
-            ref, mc_s = asyncio.run(_mcmc(pools[1], mspec, chosen.result.graph,
-                                          chosen.record.loss, scorer, settings))
-            extra_s = 0.0
-            if workers is None:  # the paper re-analyses each accepted proposal
-                t = time.perf_counter()
-                for p in ref.proposals:
-                    if p.accepted:
-                        _launch(chosen.source, settings, False)
-                extra_s = time.perf_counter() - t
-            row = {"stage": "mcmc", "approach": name, "proposals": len(ref.proposals),
-                   "batch": batch, "wall_s": mc_s + extra_s, "start_loss": chosen.record.loss,
-                   "final_loss": ref.best_loss,
-                   "accepted": sum(p.accepted for p in ref.proposals), "workers": workers or 1}
+            row = {"approach": name, "batch": batch, "workers": workers or 1,
+                   **_mcmc_row(pools[1], mspec, chosen, scorer, settings, workers is None)}
             print(json.dumps(row), flush=True)  # noqa: T201
             rows[("mcmc", name)] = row
         for p in set(pools):
@@ -218,6 +193,46 @@ def main() -> None:  # noqa: PLR0915 - one straight measurement script
     summary = _summary(rows, cpus)
     print(json.dumps({"summary": summary, "cpus": cpus, "samples": args.samples,  # noqa: T201
                       "n": args.n, "iters": args.iters}), flush=True)
+
+
+def _approaches(ap: argparse.ArgumentParser, subset: str | None, cpus: int) -> list[tuple]:
+    """(name, workers or None for the paper's process per render, MCMC batch, render threads,
+    whether to run MCMC) for each approach, or the ``--approaches`` subset of them."""
+    approaches = [("farm-1", 1, 1, 0, True), ("paper", None, 1, 0, True),
+                  ("farm-1x1", 1, 1, 1, False), (f"farm-{cpus}x1", cpus, 1, 1, False),
+                  (f"farm-{cpus}x1-b{cpus}", cpus, cpus, 1, True)]
+    if not subset:
+        return approaches
+    wanted = subset.split(",")
+    unknown = set(wanted) - {a[0] for a in approaches}
+    if unknown:
+        ap.error(f"unknown approaches {sorted(unknown)}; known: {[a[0] for a in approaches]}")
+    return [a for a in approaches if a[0] in wanted]
+
+
+def _pools(workers: int | None, settings: RenderSettings, threads: int) -> tuple:
+    """The sampling and the MCMC pool of one approach (one Ray pool for both on the farm)."""
+    if workers is None:
+        return FreshProcessPool(settings), FreshProcessPool(settings, extra=1)
+    pool = RayRenderPool(workers, WorkerSettings(render=settings), render_threads=max(threads, 1))
+    return pool, pool
+
+
+def _mcmc_row(pool, spec, chosen, scorer, settings, paper: bool) -> dict:
+    """MCMC from the chosen candidate; for the paper's approach its wall time includes the
+    re-analysis of each accepted proposal."""
+    ref, mc_s = asyncio.run(_mcmc(pool, spec, chosen.result.graph, chosen.record.loss,
+                                  scorer, settings))
+    extra_s = 0.0
+    if paper:
+        t = time.perf_counter()
+        for p in ref.proposals:
+            if p.accepted:
+                _launch(chosen.source, settings, False)
+        extra_s = time.perf_counter() - t
+    return {"stage": "mcmc", "proposals": len(ref.proposals), "wall_s": mc_s + extra_s,
+            "start_loss": chosen.record.loss, "final_loss": ref.best_loss,
+            "accepted": sum(p.accepted for p in ref.proposals)}
 
 
 def _summary(rows: dict, cpus: int) -> dict:

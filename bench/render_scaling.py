@@ -49,24 +49,8 @@ def measure(source: str, workers: int, settings: RenderSettings, renders: int) -
         for s in sups:
             s.render(req())  # start and warm up
         before = {s.pid: _cpu(s.pid) for s in sups}
-        left, lock, bad = [renders], threading.Lock(), []
-
-        def serve(sup: Supervisor) -> None:
-            while True:
-                with lock:
-                    if left[0] == 0:
-                        return
-                    left[0] -= 1
-                res = sup.render(req())
-                if not res.jpeg_bytes:
-                    bad.append(res.reason)
-
         start = time.perf_counter()
-        threads = [threading.Thread(target=serve, args=(s,)) for s in sups]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
+        bad = _render_all(sups, req, renders)
         wall = time.perf_counter() - start
         after = {pid: _cpu(pid) for pid in before}
         if bad or any(s.starts != 1 for s in sups):
@@ -80,6 +64,29 @@ def measure(source: str, workers: int, settings: RenderSettings, renders: int) -
             "wall_s": round(wall, 2), "renders_per_s": round(renders / wall, 4),
             "user_s_per_render": round(user / renders, 2),
             "system_s_per_render": round(system / renders, 2)}
+
+
+def _render_all(sups: list[Supervisor], req, renders: int) -> list[str]:
+    """``renders`` requests shared out to the workers, one thread each, each taking the next
+    request when it is free; the reasons of the renders that failed."""
+    left, lock, bad = [renders], threading.Lock(), []
+
+    def serve(sup: Supervisor) -> None:
+        while True:
+            with lock:
+                if left[0] == 0:
+                    return
+                left[0] -= 1
+            res = sup.render(req())
+            if not res.jpeg_bytes:
+                bad.append(res.reason)
+
+    threads = [threading.Thread(target=serve, args=(s,)) for s in sups]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return bad
 
 
 def main() -> None:

@@ -185,7 +185,24 @@ def bwrap_command(jail: Jail, seccomp_fd: int, *, bwrap_path: str | None = None)
         raise ConfigError(f"MATFARM_ISOLATION=strict needs bubblewrap: {FIX}")
     cmd = [exe, "--unshare-all", "--die-with-parent", "--new-session",
            "--uid", str(SANDBOX_UID), "--gid", str(SANDBOX_UID), "--hostname", "matfarm-render",
-           "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr"]
+           "--cap-drop", "ALL", *_system_binds()]
+    if jail.gpu:
+        for pattern in _GPU_DEVICES:
+            for dev in sorted(glob.glob(pattern)):
+                cmd += ["--dev-bind", dev, dev]
+    for path in jail.read_only:
+        cmd += ["--ro-bind", path, path]
+    work = str(jail.workdir)
+    cmd += ["--bind", work, work, "--chdir", work, "--remount-ro", "/",
+            "--seccomp", str(seccomp_fd), "--"]
+    return cmd
+
+
+def _system_binds() -> list[str]:
+    """The host's system folders, read-only: /usr, the top-level binary and library folders
+    (as the links they are on merged-/usr systems), the needed /etc files, /proc, /dev and the
+    CPU topology under /sys."""
+    cmd = ["--ro-bind", "/usr", "/usr"]
     for name in ("bin", "sbin", "lib", "lib32", "lib64", "libx32"):
         path = Path("/") / name
         if path.is_symlink():
@@ -198,15 +215,6 @@ def bwrap_command(jail: Jail, seccomp_fd: int, *, bwrap_path: str | None = None)
     cmd += ["--proc", "/proc", "--dev", "/dev"]
     for path in _SYS:  # CPU and NUMA topology (thread pools size themselves from it)
         cmd += ["--ro-bind-try", path, path]
-    if jail.gpu:
-        for pattern in _GPU_DEVICES:
-            for dev in sorted(glob.glob(pattern)):
-                cmd += ["--dev-bind", dev, dev]
-    for path in jail.read_only:
-        cmd += ["--ro-bind", path, path]
-    work = str(jail.workdir)
-    cmd += ["--bind", work, work, "--chdir", work, "--remount-ro", "/",
-            "--seccomp", str(seccomp_fd), "--"]
     return cmd
 
 
