@@ -10,7 +10,7 @@ import sys
 from collections.abc import Awaitable, Callable
 from typing import Any
 
-from matfarm.commands.run import Bars
+from matfarm.commands.progress import BatchBar
 from matfarm.errors import MatfarmError
 
 
@@ -56,31 +56,6 @@ def parallel_of(args: argparse.Namespace, farm: Any = None) -> int:
     workers = farm.pool.size if farm is not None else \
         worker_plan(os.cpu_count() or 1, args.workers)[0]
     return max(1, 2 * workers)
-
-
-class BatchBar(Bars):
-    """One progress line for a batch on stderr (items done / failed / total)."""
-
-    def __init__(self, command: str, stream: Any = sys.stderr) -> None:
-        super().__init__(stream)
-        self.command = command
-
-    def __call__(self, event: Any) -> None:
-        """Progress callback for :func:`matfarm.jobs.batch.run_items` (``jobs.events``)."""
-        from matfarm.jobs import events
-
-        if not isinstance(event, events.Batch):
-            return
-        total, done, failed = event.total, event.done, event.failed
-        label = self.command if event.kind == self.command else f"{self.command} {event.kind}"
-        line = (f"{label} [{self._bar(done + failed, total)}] {done + failed}/"
-                f"{total} items, {failed} failed")
-        if event.resumed:
-            line += f", {event.resumed} from before"
-        if event.state == "failed":
-            self.stream.write(("\n" if self.tty else "") +
-                              f"{self.command}: {event.item} failed: {event.error}\n")
-        self.show(line, line != self.last and event.state != "start", 2.0)
 
 
 def run_on_farm(command: str, args: argparse.Namespace, preset: str,

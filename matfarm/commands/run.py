@@ -19,10 +19,10 @@ import argparse
 import asyncio
 import dataclasses
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
+from matfarm.commands.progress import Bars
 from matfarm.errors import MatfarmError
 from matfarm.jobs.models import MCMC_SCHEMES
 from matfarm.samplers.registry import SAMPLERS
@@ -85,63 +85,6 @@ def add_parser(sub: Any, name: str) -> None:
     p.add_argument("--local", action="store_true", help="no Ray: workers in this process")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="output directory (default: out/run-<image name>)")
-
-
-class Bars:
-    """One progress line per stage on stderr."""
-
-    def __init__(self, stream: Any = sys.stderr) -> None:
-        self.stream = stream
-        self.last = ""
-        self.tty = getattr(stream, "isatty", lambda: False)()
-        self.shown = 0.0
-
-    @staticmethod
-    def _bar(done: int, total: int, width: int = 24) -> str:
-        fill = int(width * min(done, total) / total) if total else width
-        return "#" * fill + "." * (width - fill)
-
-    def __call__(self, event: Any) -> None:
-        """Progress callback for the pipeline (a ``jobs.events`` event)."""
-        from matfarm.jobs import events
-
-        if isinstance(event, events.LibraryIndex):
-            line = "library  ranking the shipped materials against the image"
-        elif isinstance(event, events.ColourFit):
-            line = "colour   fitting the nearest materials' colours to the image"
-        elif isinstance(event, events.SamplerStart):
-            line = f"sampler  starting {event.sampler}"
-        elif isinstance(event, events.Sampling):
-            line = (f"sampling [{self._bar(event.k, event.k_target)}] {event.k}/"
-                    f"{event.k_target} valid, {event.tried}/{event.n_max} tried")
-        elif isinstance(event, events.Mcmc):
-            line = (f"mcmc     [{self._bar(event.done, event.total)}] {event.done}/"
-                    f"{event.total} rendered ({event.considered} considered), "
-                    f"loss {event.start_loss:.4g} -> {event.best_loss:.4g}")
-        elif isinstance(event, events.Budget):
-            line = (f"budget   {event.used_s:.0f} of {event.budget_s:.0f} worker-seconds"
-                    " used: ending the stage")
-        else:
-            return
-        self.show(line, line.split("[")[0] != self.last.split("[")[0], 5.0)
-
-    def show(self, line: str, new: bool, every_s: float) -> None:
-        """Draw ``line``: in place on a terminal; else as a new line when ``new`` or at most
-        every ``every_s`` seconds."""
-        now = time.monotonic()
-        if self.tty:
-            self.stream.write("\r" + line.ljust(len(self.last)))
-        elif new or now - self.shown > every_s:
-            self.stream.write(line + "\n")
-            self.shown = now
-        self.stream.flush()
-        self.last = line
-
-    def end(self) -> None:
-        """Finish the current line."""
-        if self.tty and self.last:
-            self.stream.write("\n")
-            self.last = ""
 
 
 def _mcmc_line(result: Any) -> str:

@@ -71,7 +71,7 @@ def _multipart(image: Path, spec: str) -> tuple[bytes, str]:
 def _follow(args: argparse.Namespace, job_id: str) -> dict[str, Any]:
     import msgspec
 
-    from matfarm.commands.run import Bars
+    from matfarm.commands.progress import Bars
     from matfarm.jobs import events
 
     bars = Bars()

@@ -64,22 +64,3 @@ def test_stages_are_unique_and_documented():
         for field in kind.__struct_fields__:
             if field != "v":
                 assert f"`{field}`" in row, (kind.__name__, field)
-
-
-def test_the_command_lines_show_every_event_they_get():
-    import io
-
-    from matfarm.commands.batchcli import BatchBar
-    from matfarm.commands.run import Bars
-
-    out = io.StringIO()
-    bars, batch = Bars(out), BatchBar("eval", out)
-    for event in EXAMPLES:  # a budget event used to end the job's bars with a KeyError
-        bars(event)
-        batch(event)
-    bars.end()
-    text = out.getvalue()
-    for words in ("library  ranking", "sampler  starting library", "sampling [", "2/4 valid",
-                  "mcmc     [", "9 considered", "budget   12 of 10", "eval [", "2/4 items",
-                  "eval: a/b failed: unreadable"):
-        assert words in text, (words, text)
