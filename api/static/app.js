@@ -15,6 +15,8 @@ const TOKEN_KEY = "matfarm.token";
 const TERMINAL = new Set(["done", "failed", "cancelled"]);
 const DOWNLOADS = ["best.py", "best_vlmaterial.py", "best.blend", "best.jpg", "result.json"];
 const CLUSTER_REFRESH_MS = 4000;
+/** The progress-event schema this page reads (`v` of each event; jobs/events.py SCHEMA_VERSION). */
+const EVENT_VERSION = 1;
 const SPEC_SHOWN = ["n", "k", "mcmc_iters", "mcmc_scheme", "mcmc_chains", "mcmc_batch",
   "sampler", "model", "preset", "metric", "seed"];
 
@@ -414,6 +416,7 @@ class JobView {
     this.best = el("div", { id: "best" }, muted("When the job is done."));
     this.result = el("div", { id: "result" }, muted("When the job is done."));
     this.notes = el("div", { id: "job-notes" });
+    this.versionNote = el("div", { id: "job-version-note" });
     this.stateNode = el("span", { id: "job-state", class: "state" });
     view.append(
       el("div", { class: "title-row" },
@@ -421,7 +424,7 @@ class JobView {
         this.stateNode, this.stage, this.cancel),
       muted(`${this.job.owner} · priority ${this.job.priority} · created `
         + when(this.job.created)),
-      this.notes,
+      this.notes, this.versionNote,
       el("section", { class: "grid-3" },
         el("div", { class: "card" }, el("h2", {}, "Input"),
           artifactImg(this.id, "input.jpg", "input image")),
@@ -467,6 +470,14 @@ class JobView {
       this.bars.valid.set(data.k, data.k_target);
       this.bars.tried.set(data.tried, data.n_max);
       if (data.candidate) this.addCandidate(data.candidate);
+    }
+    if (type === "budget") {
+      this.stage.textContent = `render budget used (${Math.round(data.used_s)} of ` +
+        `${Math.round(data.budget_s)} worker-seconds): finishing with what it has`;
+    }
+    if (type === "batch") {
+      this.stage.textContent = `${data.kind}: ${data.done + data.failed} of ${data.total} ` +
+        `items, ${data.failed} failed`;
     }
     if (type === "mcmc") {
       const considered = data.considered ?? data.done;
@@ -517,11 +528,21 @@ class JobView {
   /** One event; a malformed one is logged and skipped. True when the job ended. */
   take(ev) {
     try {
-      return this.handle(ev.event, JSON.parse(ev.data));
+      const data = JSON.parse(ev.data);
+      this.checkVersion(data.v);
+      return this.handle(ev.event, data);
     } catch (err) {
       console.warn(`skipped ${ev.event} event ${ev.id}:`, err);
       return false;
     }
+  }
+
+  /** Events of a newer schema than this page's are still read by field, with a note once. */
+  checkVersion(v) {
+    if (v === undefined || v <= EVENT_VERSION || this.newerEvents) return;
+    this.newerEvents = true;
+    this.versionNote.replaceChildren(muted(`The service sends progress events of version ${v};` +
+      ` this page reads version ${EVENT_VERSION} and shows what it knows. Reload the page.`));
   }
 
   async endedAnyway() {

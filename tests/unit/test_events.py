@@ -64,3 +64,13 @@ def test_stages_are_unique_and_documented():
         for field in kind.__struct_fields__:
             if field != "v":
                 assert f"`{field}`" in row, (kind.__name__, field)
+
+
+def test_the_web_ui_reads_this_schema_and_every_stage():
+    app = (ROOT / "api" / "static" / "app.js").read_text(encoding="utf-8")
+    version = re.search(r"^const EVENT_VERSION = (\d+);", app, re.M)
+    assert version and int(version.group(1)) == events.SCHEMA_VERSION
+    handle = app[app.index("  handle(type, data) {"):app.index("  addCandidate(c) {")]
+    for kind in typing.get_args(events.AnyEvent):
+        assert f'type === "{kind.__struct_config__.tag}"' in handle, kind.__name__
+    assert "this.checkVersion(data.v)" in app
