@@ -238,6 +238,14 @@ def apply(graph: MaterialGraph, values: dict[str, Any]) -> MaterialGraph:
     return msgspec.structs.replace(graph, nodes=nodes)
 
 
+def _set_stop(stops: list[RampStop], kind: str, i: int, value: Any) -> None:
+    """Change the position (``stop_position``) or the colour (``stop_color``) of stop ``i``."""
+    if kind == "stop_position":
+        stops[i] = RampStop(float(value), stops[i].color)
+    else:
+        stops[i] = RampStop(stops[i].position, list(value))
+
+
 def _apply_node(node: GraphNode, changes: list[tuple[Param, Any]]) -> GraphNode:
     inputs, outputs, attrs = dict(node.inputs), dict(node.outputs), dict(node.attrs)
     ramp, curves = node.ramp, node.curves
@@ -245,21 +253,12 @@ def _apply_node(node: GraphNode, changes: list[tuple[Param, Any]]) -> GraphNode:
     ramp_fields = {f: getattr(ramp, f) for f in RAMP_ENUMS} if ramp else {}
     points = [[list(p) for p in c] for c in curves.curves] if curves else []
     use_clip = curves.use_clip if curves else True
+    fields = {"input": inputs, "output": outputs, "attr": attrs, "ramp": ramp_fields}
     for p, value in changes:
-        if p.kind == "input":
-            inputs[p.key] = value
-        elif p.kind == "output":
-            outputs[p.key] = value
-        elif p.kind == "attr":
-            attrs[p.key] = value
-        elif p.kind == "ramp":
-            ramp_fields[p.key] = value
-        elif p.kind == "stop_position":
-            i = int(p.key)
-            stops[i] = RampStop(float(value), stops[i].color)
-        elif p.kind == "stop_color":
-            i = int(p.key)
-            stops[i] = RampStop(stops[i].position, list(value))
+        if p.kind in fields:
+            fields[p.kind][p.key] = value
+        elif p.kind in ("stop_position", "stop_color"):
+            _set_stop(stops, p.kind, int(p.key), value)
         elif p.kind == "curve_clip":
             use_clip = bool(value)
         elif p.kind == "curve_point":

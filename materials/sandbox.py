@@ -194,6 +194,12 @@ class _PolicyChecker:
             raise PolicyViolation(f"'{type(node).__name__}' statements are not allowed", line)
         if isinstance(node, ast.expr) and not isinstance(node, _ALLOWED_EXPRS):
             raise PolicyViolation(f"'{type(node).__name__}' expressions are not allowed", line)
+        self._check_node(node, line)
+        for child in ast.iter_child_nodes(node):
+            self._walk(child)
+
+    def _check_node(self, node: ast.AST, line: int | None) -> None:
+        """The checks of one allowed statement or expression (its children aside)."""
         if isinstance(node, (ast.Import, ast.ImportFrom)):
             self._check_import(node)
         elif isinstance(node, ast.Name):
@@ -211,8 +217,6 @@ class _PolicyChecker:
             self._check_binop(node)
         elif isinstance(node, ast.Constant) and isinstance(node.value, (bytes, complex)):
             raise PolicyViolation("bytes and complex literals are not allowed", line)
-        for child in ast.iter_child_nodes(node):
-            self._walk(child)
 
     @staticmethod
     def _check_name(name: str, line: int | None) -> None:
