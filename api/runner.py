@@ -108,26 +108,43 @@ class Runner:
             if not self._autoscale():
                 self._apply_pool_target()
             self._heartbeat()
-            for job_id, act in list(self.active.items()):
-                if act.task.done():
-                    del self.active[job_id]
-                elif self.store.cancel_requested(job_id):
-                    act.task.cancel()
+            self._reap()
             if now - touched > min(TOUCH_S, self.store.reclaim_ms / 3000):
-                for act in self.active.values():
-                    self.store.touch(self.id, act.priority, act.entry)
+                self._touch()
                 touched = now
             if now - swept > SWEEP_S:
                 await asyncio.to_thread(self.sweep)
                 swept = now
-            free = self.max_jobs - len(self.active)
-            if free > 0:
-                for priority, entry, job_id in self.store.claim(self.id, free):
-                    self._start(priority, entry, job_id)
-            if until_idle and not self.active and not sum(self.store.queue_depth().values()):
+            self._claim()
+            if until_idle and self._idle():
                 break
             await asyncio.sleep(TICK_S)
         await self.shutdown()
+
+    def _reap(self) -> None:
+        """Forget the jobs whose tasks have ended; cancel those whose cancellation was
+        requested."""
+        for job_id, act in list(self.active.items()):
+            if act.task.done():
+                del self.active[job_id]
+            elif self.store.cancel_requested(job_id):
+                act.task.cancel()
+
+    def _touch(self) -> None:
+        """Keep this runner's queue entries fresh (so that no other runner reclaims them)."""
+        for act in self.active.values():
+            self.store.touch(self.id, act.priority, act.entry)
+
+    def _claim(self) -> None:
+        """Start as many queued jobs as there is room for."""
+        free = self.max_jobs - len(self.active)
+        if free > 0:
+            for priority, entry, job_id in self.store.claim(self.id, free):
+                self._start(priority, entry, job_id)
+
+    def _idle(self) -> bool:
+        """Whether no job is running here and none is queued."""
+        return not self.active and not sum(self.store.queue_depth().values())
 
     async def shutdown(self) -> None:
         """Stop the jobs without ending them (another runner resumes them)."""
@@ -155,18 +172,7 @@ class Runner:
             store.update(job_id, lambda r: _end(r, "cancelled"))
             store.ack(priority, entry)
             return
-        resumed = rec.attempts > 0
-
-        def started(r: JobRecord) -> None:
-            r.state, r.runner, r.attempts = "running", self.id, r.attempts + 1
-            r.started = r.started or time.time()
-
-        store.update(job_id, started)
-        view = self.shared.view(job_id)
-        view.on_result = self._observe
-        kept = KeptRenders(view, folder / "renders")
-        if resumed:
-            store.event(job_id, events.Resumed(runner=self.id, renders_kept=kept.kept()))
+        view, kept = self._begin(rec, folder)
         try:
             summary, why, sampler_s = await self._execute(rec, view, kept, folder)
         except asyncio.CancelledError:
@@ -184,19 +190,44 @@ class Runner:
             store.update(job_id, lambda r: _end(r, "failed", why))
         else:
             view.close()
-            self.finished += 1
-
-            def done(r: JobRecord) -> None:
-                _end(r, "failed" if why else "done", why)
-                r.summary = summary
-                if job_id in self.active:
-                    r.progress = {**r.progress, **{k: v for k, v in
-                                                   self.active[job_id].progress.items()
-                                                   if not k.startswith("_")}}
-            store.update(job_id, done)
-            store.count("renders_reused", kept.reused)
-            store.count("sampler_seconds", sampler_s)
+            self._done(job_id, kept, summary, why, sampler_s)
         store.ack(priority, entry)
+
+    def _begin(self, rec: JobRecord, folder: Path) -> tuple[Any, KeptRenders]:
+        """Mark a job running here; its view of the shared pool and the renders its folder
+        keeps (a resumed job's event says how many it kept)."""
+        job_id = rec.id
+        resumed = rec.attempts > 0
+
+        def started(r: JobRecord) -> None:
+            r.state, r.runner, r.attempts = "running", self.id, r.attempts + 1
+            r.started = r.started or time.time()
+
+        self.store.update(job_id, started)
+        view = self.shared.view(job_id)
+        view.on_result = self._observe
+        kept = KeptRenders(view, folder / "renders")
+        if resumed:
+            self.store.event(job_id, events.Resumed(runner=self.id, renders_kept=kept.kept()))
+        return view, kept
+
+    def _done(self, job_id: str, kept: KeptRenders, summary: dict[str, Any],
+              why: str | None, sampler_s: float) -> None:
+        """End a job whose run returned: ``done``, or ``failed`` with ``why``; its summary and
+        last progress are recorded, and its reused renders and sampler time counted."""
+        store = self.store
+        self.finished += 1
+
+        def done(r: JobRecord) -> None:
+            _end(r, "failed" if why else "done", why)
+            r.summary = summary
+            if job_id in self.active:
+                r.progress = {**r.progress, **{k: v for k, v in
+                                               self.active[job_id].progress.items()
+                                               if not k.startswith("_")}}
+        store.update(job_id, done)
+        store.count("renders_reused", kept.reused)
+        store.count("sampler_seconds", sampler_s)
 
     async def _execute(self, rec: JobRecord, view: Any, kept: KeptRenders,
                        folder: Path) -> tuple[dict[str, Any], str | None, float]:

@@ -790,7 +790,7 @@ async function viewCluster(view) {
   }), CLUSTER_REFRESH_MS));
 }
 
-/** The answer of GET /v1/cluster (api/app.py cluster_state). */
+/** The answer of GET /v1/cluster (api/deps.py Context.cluster_state). */
 function clusterView(c) {
   const stat = (id, label, value) => el("div", { class: "stat card" },
     el("div", { class: "stat-value", id }, value ?? "–"),

@@ -143,6 +143,18 @@ def test_no_print_in_package_code():
                 assert node.func.id != "print", f"{path}:{node.lineno} prints"
 
 
+MAX_MODULE_LINES = 600
+
+
+def test_modules_stay_narrow():
+    """A module past 600 lines holds several concerns (``program_api``, ``api/app.py`` and
+    ``jobs/store.py`` were split along their seams when they had); ruff holds each function to
+    McCabe complexity 10 (pyproject.toml)."""
+    for path, _ in _sources():
+        lines = path.read_text().count("\n")
+        assert lines <= MAX_MODULE_LINES, f"{path.relative_to(ROOT)}: {lines} lines"
+
+
 @pytest.mark.skipif(shutil.which("ruff") is None and not (ROOT / ".venv/bin/ruff").exists(),
                     reason="ruff is not installed")
 def test_ruff_is_clean():
