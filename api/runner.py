@@ -14,7 +14,6 @@ acknowledged, so a runner that is killed leaves its jobs to be resumed, never lo
 from __future__ import annotations
 
 import asyncio
-import collections
 import errno
 import logging
 import os
@@ -29,14 +28,6 @@ from typing import Any
 
 import msgspec
 
-from matfarm.cluster.autoscale import (
-    Autoscaler,
-    Decision,
-    Load,
-    p90,
-    request_render_slots,
-    room_for,
-)
 from matfarm.errors import MatfarmError
 from matfarm.jobs import events
 from matfarm.jobs.batches import batch_spec, failed_items, run_batch
@@ -46,6 +37,7 @@ from matfarm.jobs.models import JobSpec
 from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import run_job
+from matfarm.jobs.scaling import PoolScaler
 from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
 
 log = logging.getLogger(__name__)
@@ -92,13 +84,8 @@ class Runner:
         self.active: dict[str, Active] = {}
         self.stopping = False
         self.finished = 0
-        self.autoscaler = Autoscaler()
-        self.recent: collections.deque[float] = collections.deque(maxlen=64)
-        """Render times of this runner's latest renders (the policy's latency)."""
-        self.scaling: dict[str, Any] = {}
-        """The policy's latest decision (in the heartbeat)."""
-        self.requested = 0
-        """Render workers asked of the Ray autoscaler (0: no request standing)."""
+        self.scaler = PoolScaler()
+        """The autoscaling policy's state for the shared render pool (``jobs.scaling``)."""
 
     async def run(self, stop: asyncio.Event, until_idle: bool = False) -> None:
         """Work until ``stop`` is set (``until_idle``: also stop when no job is left)."""
@@ -301,7 +288,7 @@ class Runner:
             self.isolation_seen.add(result.isolation)
         if result.render_s:
             self.store.observe_render(result.render_s)
-            self.recent.append(result.render_s)
+            self.scaler.observe(result.render_s)
         self.store.count("renders")
 
     def _apply_pool_target(self) -> None:
@@ -313,41 +300,7 @@ class Runner:
 
     def _autoscale(self) -> bool:
         """Apply the autoscaling policy to the render pool if it is enabled; whether it is."""
-        cfg = self.store.autoscale("render")
-        if cfg is None or not cfg.enabled:
-            self.scaling = {}
-            return False
-        pool = self.shared.pool
-        size, pending = pool.size, pool.pending()
-        load = Load(workers=size, busy=min(size, pending), queued_renders=max(0, pending - size),
-                    waiting_jobs=sum(self.store.queue_depth().values()),
-                    running_jobs=len(self.active), latency_s=p90(self.recent))
-        decision = self.autoscaler.decide(load, cfg)
-        target = self._fit_cluster(decision, size, getattr(pool, "render_threads", 1))
-        self.scaling = {"desired": decision.size, "reason": decision.reason,
-                        "requested": self.requested, "min": cfg.min_workers,
-                        "max": cfg.max_workers}
-        if target != size:
-            log.info("autoscaling the render pool %d -> %d (%s)", size, target, decision.reason)
-            pool.resize(target)
-        return True
-
-    def _fit_cluster(self, decision: Decision, size: int, threads: int) -> int:
-        """The size to resize to now: growth is capped at what the cluster can place (a pool
-        actor that cannot be placed would hold its requests), and the Ray autoscaler is asked
-        for the rest; a standing request is withdrawn once met or no longer wanted."""
-        target = decision.size
-        if self.requested and (size >= self.requested or target < size):
-            request_render_slots(0, threads)
-            self.requested = 0
-        if target <= size:
-            return target
-        room = room_for(threads)
-        if room is None or target - size <= room:
-            return target
-        if self.requested != target and request_render_slots(target, threads):
-            self.requested = target
-        return size + room
+        return self.scaler.step(self.store, self.shared.pool, len(self.active))
 
     def _heartbeat(self) -> None:
         pool = self.shared.pool
@@ -357,7 +310,7 @@ class Runner:
             "jobs": sorted(self.active), "max_jobs": self.max_jobs,
             "finished": self.finished, "time": time.time(),
             "isolation": ", ".join(sorted(self.isolation_seen)) or self.isolation,
-            "completed": getattr(stats, "completed", 0), "autoscale": self.scaling})
+            "completed": getattr(stats, "completed", 0), "autoscale": self.scaler.scaling})
 
     def sweep(self) -> int:
         """Remove artifact folders of jobs whose records have expired; how many."""

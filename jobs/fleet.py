@@ -1,12 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Runner heartbeats, the render-pool size operators ask for and the pools' autoscaling
-bounds: the fleet part of :class:`~matfarm.jobs.store.JobStore`."""
+bounds: the fleet part of :class:`~matfarm.jobs.store.JobStore`. The bounds are the
+autoscaling policy's ``AutoscaleConfig`` for one of its ``POOLS`` (``cluster.autoscale``), which
+this module's API takes and returns, so the service reaches them here."""
 
 from __future__ import annotations
 
 import json
 from typing import Any
 
+from matfarm.cluster.autoscale import MAX_WORKERS, POOLS, AutoscaleConfig
 from matfarm.errors import InputError
 from matfarm.jobs import keys
 
@@ -40,11 +43,9 @@ class Fleet:
         raw = self.r.get(keys.pool_target())
         return int(raw) if raw else None
 
-    def set_autoscale(self, pool: str, cfg: Any) -> None:
+    def set_autoscale(self, pool: str, cfg: AutoscaleConfig) -> None:
         """Store a pool's autoscaling bounds and pace (an ``AutoscaleConfig``, checked)."""
         from dataclasses import asdict
-
-        from matfarm.cluster.autoscale import MAX_WORKERS, POOLS
 
         if pool not in POOLS:
             raise InputError(f"pool must be one of {', '.join(POOLS)}")
@@ -56,10 +57,8 @@ class Fleet:
         self.r.hset(keys.autoscale(pool), mapping={k: json.dumps(v)
                                                    for k, v in asdict(cfg).items()})
 
-    def autoscale(self, pool: str) -> Any:
+    def autoscale(self, pool: str) -> AutoscaleConfig | None:
         """A pool's ``AutoscaleConfig``, or None when none was set."""
-        from matfarm.cluster.autoscale import POOLS, AutoscaleConfig
-
         if pool not in POOLS:
             return None
         raw = self.r.hgetall(keys.autoscale(pool))

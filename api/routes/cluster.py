@@ -13,6 +13,7 @@ from matfarm.api.deps import Context, caller, ctx, operator
 from matfarm.api.errors import ERROR_RESPONSES, ApiError
 from matfarm.api.schemas import AutoscaleIn
 from matfarm.errors import InputError
+from matfarm.jobs.fleet import POOLS, AutoscaleConfig
 
 router = APIRouter(responses=ERROR_RESPONSES)
 
@@ -50,8 +51,6 @@ def _autoscale_view(pool: str, cfg: Any) -> dict[str, Any]:
 @router.get("/v1/cluster/autoscale", summary="A pool's autoscaling bounds (operators)")
 def get_autoscale(pool: str = "render", c: Context = Depends(ctx),
                   who: tuple[str, str] = Depends(operator)) -> Any:
-    from matfarm.cluster.autoscale import POOLS, AutoscaleConfig
-
     if pool not in POOLS:
         raise ApiError(404, "not_found", f"no pool {pool!r} (pools: {', '.join(POOLS)})")
     return _autoscale_view(pool, c.store.autoscale(pool) or AutoscaleConfig())
@@ -60,8 +59,6 @@ def get_autoscale(pool: str = "render", c: Context = Depends(ctx),
 @router.put("/v1/cluster/autoscale", summary="Set a pool's autoscaling bounds (operators)")
 async def put_autoscale(request: Request, c: Context = Depends(ctx),
                         who: tuple[str, str] = Depends(operator)) -> Any:
-    from matfarm.cluster.autoscale import AutoscaleConfig
-
     try:
         given = msgspec.json.decode(await request.body(), type=AutoscaleIn)
     except (msgspec.DecodeError, msgspec.ValidationError) as err:

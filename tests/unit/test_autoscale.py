@@ -7,7 +7,6 @@ from types import SimpleNamespace
 
 import pytest
 
-from matfarm.cluster import autoscale
 from matfarm.cluster.autoscale import AutoscaleConfig, Autoscaler, Load, p90
 
 CFG = AutoscaleConfig(min_workers=1, max_workers=6, enabled=True, up_cooldown_s=5,
@@ -147,22 +146,23 @@ def _runner(cfg, pool):
 
 def test_runner_grows_into_the_room_there_is_and_asks_ray_for_the_rest(monkeypatch):
     asked = []
-    monkeypatch.setattr("matfarm.api.runner.room_for", lambda threads: 1)
-    monkeypatch.setattr("matfarm.api.runner.request_render_slots",
+    monkeypatch.setattr("matfarm.jobs.scaling.room_for", lambda threads: 1)
+    monkeypatch.setattr("matfarm.jobs.scaling.request_render_slots",
                         lambda n, threads: asked.append(n) or True)
     pool = FakePool(size=1, pending=5)
     runner = _runner(CFG, pool)
     assert runner._autoscale() is True
-    assert pool.resized == [2] and asked == [5] and runner.requested == 5
-    assert runner.scaling["desired"] == 5
+    assert pool.resized == [2] and asked == [5] and runner.scaler.requested == 5
+    assert runner.scaler.scaling["desired"] == 5
     pool._pending = 0  # the work is done: the standing request is withdrawn on a step down
-    runner.autoscaler.idle_since = runner.autoscaler.last_change = -1e9
+    runner.scaler.autoscaler.idle_since = runner.scaler.autoscaler.last_change = -1e9
     runner._autoscale()
-    assert asked == [5, 0] and runner.requested == 0 and pool.resized == [2, 1]
+    assert asked == [5, 0] and runner.scaler.requested == 0 and pool.resized == [2, 1]
 
 
 def test_runner_without_ray_grows_freely_and_follows_the_target_when_off(monkeypatch):
-    monkeypatch.setattr(autoscale, "request_render_slots", lambda n, t: pytest.fail("asked"))
+    monkeypatch.setattr("matfarm.jobs.scaling.request_render_slots",
+                        lambda n, t: pytest.fail("asked"))
     pool = FakePool(size=1, pending=3)
     assert _runner(CFG, pool)._autoscale() is True  # no Ray in this process: no cap
     assert pool.resized == [3]

@@ -84,8 +84,7 @@ def test_settings_are_loaded_only_by_the_entry_points():
                 assert name != "load_settings", f"{path}:{node.lineno} loads the settings"
 
 
-API_REACHES = ("matfarm.api", "matfarm.jobs", "matfarm.errors",
-               "matfarm.cluster.autoscale")  # the autoscaling policy (DESIGN: cluster/)
+API_REACHES = ("matfarm.api", "matfarm.jobs", "matfarm.errors")  # errors: the shared base
 
 
 def test_api_reaches_only_jobs():
