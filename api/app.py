@@ -28,13 +28,12 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from matfarm.api import metrics
 from matfarm.api.deps import ApiSettings, Context
 from matfarm.api.errors import ApiError
-from matfarm.api.metrics import _prometheus
 from matfarm.api.routes import batches, cluster, health, jobs, ui
 from matfarm.api.routes.ui import STATIC
 from matfarm.errors import MatfarmError
 from matfarm.jobs.store import JobStore
 
-__all__ = ["ApiError", "ApiSettings", "Context", "_prometheus", "create_app"]
+__all__ = ["ApiError", "ApiSettings", "Context", "create_app"]
 
 ROUTERS = (jobs.router, batches.router, cluster.router, health.router, metrics.router,
            ui.router)

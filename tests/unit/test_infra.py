@@ -385,7 +385,7 @@ PROMQL_WORDS = {"by", "without", "on", "ignoring", "group_left", "group_right", 
 
 
 def _exported() -> set[str]:
-    from matfarm.api.app import _prometheus
+    from matfarm.api.metrics import _prometheus
 
     state = {"queue_depth": {"high": 1, "normal": 2, "low": 0},
              "jobs_by_state": {"queued": 3, "running": 1, "done": 5}, "workers": 4,
