@@ -70,8 +70,9 @@ def supervisor():
 
 @pytest.fixture(scope="session")
 def library_cache(tmp_path_factory):
-    """One library-render cache for the session: the library (179 materials) is rendered at
-    the ranking preset once, not once per module (entries are keyed by content hash)."""
+    """One library cache for the session (entries keyed by content hash): the ranking
+    preset's renders come from the shipped set, anything else the library needs (another
+    preset, the metrics' stored descriptors) is made once, not once per module."""
     return tmp_path_factory.mktemp("library-cache")
 
 

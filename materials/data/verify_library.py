@@ -24,7 +24,6 @@ import hashlib
 import json
 import sys
 import uuid
-from importlib import metadata
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -33,14 +32,16 @@ OUT = Path(__file__).with_name("library-validity.json")
 
 def depends(source: str) -> dict[str, str]:
     """What a material's validity depends on (the record is stale when any differs)."""
+    from matfarm.jobs.library_index import studio_depends
     from matfarm.workers import studio
 
     preset = studio.RenderSettings().replace(threads=0).to_dict()
+    scene = studio_depends()
     return {
         "source_sha256": hashlib.sha256(source.encode()).hexdigest(),
-        "studio_sha256": hashlib.sha256(Path(studio.__file__).read_bytes()).hexdigest(),
+        "studio_sha256": scene["studio_sha256"],
         "preset": json.dumps(preset, sort_keys=True),
-        "bpy": metadata.version("bpy"),
+        "bpy": scene["bpy"],
     }
 
 
