@@ -54,16 +54,16 @@ from matfarm.jobs.pipeline import sample_stage  # noqa: E402
 from matfarm.samplers.base import SampleRequest  # noqa: E402
 from matfarm.samplers.library import LibrarySampler  # noqa: E402
 from matfarm.workers.protocol import RenderResult  # noqa: E402
-from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.settings import RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
 from matfarm.workers.validate import judge, strip_jpeg_comments  # noqa: E402
 
 FRESH = textwrap.dedent("""
     import sys, json
     import bpy
-    from matfarm.workers import studio
+    from matfarm.workers import settings as settings_mod, studio
     from matfarm.workers.execute import detect_dialect, execute_program
-    settings = studio.RenderSettings(**json.loads(sys.argv[1]))
+    settings = settings_mod.RenderSettings(**json.loads(sys.argv[1]))
     src, out = sys.argv[2], sys.argv[3]
     scene = studio.build_studio_scene(bpy, settings)
     mat = bpy.data.materials.new("Material")

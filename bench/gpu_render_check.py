@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT))
 
 from matfarm.errors import WorkerError  # noqa: E402
 from matfarm.workers.protocol import RenderRequest  # noqa: E402
-from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.settings import RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import Supervisor, WorkerSettings  # noqa: E402
 from tests.oracle.fidelity import compare  # noqa: E402
 

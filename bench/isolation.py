@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from matfarm.workers.protocol import RenderRequest  # noqa: E402
-from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.settings import RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import Supervisor, WorkerSettings  # noqa: E402
 
 MODES = ("strict", "off")

@@ -28,7 +28,7 @@ from matfarm.farm import FarmPlan, build_farm  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
 from matfarm.jobs.run import run_job  # noqa: E402
 from matfarm.settings import load_settings  # noqa: E402
-from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.settings import RenderSettings  # noqa: E402
 
 
 def main() -> None:

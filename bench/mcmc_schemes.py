@@ -52,7 +52,7 @@ from matfarm.jobs.mcmc import AtSize, mcmc_stage  # noqa: E402
 from matfarm.jobs.models import JobSpec  # noqa: E402
 from matfarm.jobs.run import choose_metric  # noqa: E402
 from matfarm.samplers.library import LibrarySampler  # noqa: E402
-from matfarm.workers.studio import PRESETS, RenderSettings  # noqa: E402
+from matfarm.workers.settings import PRESETS, RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import WorkerSettings  # noqa: E402
 
 

@@ -23,7 +23,7 @@ import numpy as np
 from PIL import Image
 
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
 
 HEADER = ("import bpy\n\ndef shader_material(material):\n    nodes = material.node_tree.nodes\n"

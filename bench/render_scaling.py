@@ -33,7 +33,7 @@ sys.path.insert(0, str(ROOT))
 
 from matfarm.workers import supervisor as supervisor_module  # noqa: E402
 from matfarm.workers.protocol import RenderRequest  # noqa: E402
-from matfarm.workers.studio import RenderSettings  # noqa: E402
+from matfarm.workers.settings import RenderSettings  # noqa: E402
 from matfarm.workers.supervisor import Supervisor, WorkerSettings  # noqa: E402
 from tests.procs import cpu_times as _cpu  # noqa: E402
 

@@ -37,9 +37,9 @@ ROOT = Path(__file__).resolve().parents[1]
 BARE = textwrap.dedent("""
     import sys, time
     import bpy
-    from matfarm.workers import studio
+    from matfarm.workers import settings as settings_mod, studio
     from matfarm.workers.execute import execute_program
-    settings = studio.RenderSettings(samples=int(sys.argv[1]))
+    settings = settings_mod.RenderSettings(samples=int(sys.argv[1]))
     scene = studio.build_studio_scene(bpy, settings)
     plane = bpy.data.objects[studio.PLANE_NAME]
     scene.render.filepath = "/tmp/matfarm_bench_bare.jpg"
@@ -64,9 +64,9 @@ BARE = textwrap.dedent("""
 FRESH = textwrap.dedent("""
     import sys
     import bpy
-    from matfarm.workers import studio
+    from matfarm.workers import settings as settings_mod, studio
     from matfarm.workers.execute import execute_program
-    settings = studio.RenderSettings(samples=int(sys.argv[1]))
+    settings = settings_mod.RenderSettings(samples=int(sys.argv[1]))
     scene = studio.build_studio_scene(bpy, settings)
     mat = bpy.data.materials.new("Material")
     mat.node_tree.nodes.clear()
@@ -130,7 +130,7 @@ def _fresh(path: Path, samples: int) -> float:
 def run_interleaved(programs: list[Path], samples: int, repeats: int) -> dict:
     """For each program and repeat: one bare render, one worker request, one fresh process."""
     from matfarm.workers.protocol import RenderRequest
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
     from matfarm.workers.supervisor import Supervisor, WorkerSettings
 
     settings = RenderSettings(samples=samples)

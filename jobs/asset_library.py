@@ -61,7 +61,7 @@ from matfarm.jobs.library_index import library_renders
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.run import run_pipeline
 from matfarm.workers.protocol import AssetInfo, RenderRequest, RenderResult
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 log = logging.getLogger(__name__)
 LIBRARY_SCHEMA_VERSION = 1

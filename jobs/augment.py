@@ -64,7 +64,7 @@ from matfarm.materials.tokens import EstimatedCounter, TokenCounter, token_count
 from matfarm.materials.transpile import write_program
 from matfarm.samplers.prompts import FINETUNED
 from matfarm.workers.protocol import RenderRequest, RenderResult
-from matfarm.workers.studio import PRESETS, RenderSettings
+from matfarm.workers.settings import PRESETS, RenderSettings
 
 if TYPE_CHECKING:
     from matfarm.jobs.farm import Farm
@@ -105,7 +105,7 @@ class AugmentSpec(msgspec.Struct, frozen=True, kw_only=True):
     split_seed: int = 42
     """Seed of the split."""
     preset: str = "default"
-    """Render preset (``matfarm.workers.studio.PRESETS``)."""
+    """Render preset (``matfarm.workers.settings.PRESETS``)."""
 
     def check(self) -> AugmentSpec:
         """``self`` if every value is usable.

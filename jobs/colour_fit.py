@@ -44,7 +44,7 @@ from matfarm.materials.transpile import to_named
 from matfarm.samplers.library import LibraryIndex
 from matfarm.scoring.config import ScoringConfig
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 FIT_SETTINGS = RenderSettings(samples=4, resolution=128)
 """Fitting renders: colour statistics need neither detail nor many samples."""

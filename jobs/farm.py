@@ -15,7 +15,7 @@ from typing import Any, Protocol
 from matfarm.actors.pool import RenderPool
 from matfarm.scoring.config import ScoringConfig
 from matfarm.settings import Settings
-from matfarm.workers.studio import PRESETS, RenderSettings
+from matfarm.workers.settings import PRESETS, RenderSettings
 
 
 class Scorer(Protocol):

@@ -30,7 +30,7 @@ from matfarm.materials.transpile import TRANSPILER_VERSION
 from matfarm.samplers.library import IndexEntry, LibraryIndex
 from matfarm.workers import studio
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 log = logging.getLogger(__name__)
 RANKING_SETTINGS = RenderSettings(samples=4, resolution=256)

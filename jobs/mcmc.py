@@ -54,7 +54,7 @@ from matfarm.materials.graph import MaterialGraph
 from matfarm.materials.mutate import MCMC, MCMC_FAST, MutationError, mutate
 from matfarm.materials.transpile import to_named
 from matfarm.workers.protocol import RenderResult
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 log = logging.getLogger(__name__)
 CHEAP_RESOLUTION = 128

@@ -56,7 +56,7 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
     """Selection metric; ``auto``: ``style`` when VGG19 weights are present, else
     ``appearance`` (the chosen name is recorded in the result)."""
     preset: str = "default"
-    """Render preset (``workers.studio.PRESETS``)."""
+    """Render preset (``workers.settings.PRESETS``)."""
     seed: int = 0
     library_top: int = 5
     """Library sampler: how many nearest materials to vary."""
@@ -73,7 +73,7 @@ class JobSpec(msgspec.Struct, frozen=True, kw_only=True):
 
     def check(self) -> JobSpec:
         """Raise InputError for values out of bounds; returns self."""
-        from matfarm.workers.studio import PRESETS
+        from matfarm.workers.settings import PRESETS
 
         rules = [(1 <= self.n <= 10000, "n must be 1..10000"),
                  (1 <= self.k <= self.n, "k must be 1..n"),

@@ -29,7 +29,7 @@ from matfarm.jobs.events import Progress
 from matfarm.jobs.models import CandidateRecord, JobSpec
 from matfarm.samplers.base import Sampler, SampleRequest
 from matfarm.workers.protocol import RenderRequest, RenderResult
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 log = logging.getLogger(__name__)
 

@@ -38,7 +38,7 @@ from matfarm.samplers.base import SampleRequest
 from matfarm.samplers.library import LibrarySampler
 from matfarm.samplers.registry import model_factory
 from matfarm.workers.protocol import AssetInfo, RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 
 def choose_metric(name: str, cfg: Any = None) -> str:

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from matfarm.api.runner import Runner
     from matfarm.jobs.farm import Farm
     from matfarm.jobs.store import JobStore
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
 
 
 @dataclass(frozen=True)
@@ -102,7 +102,7 @@ def build_runner(settings: Settings, store: JobStore, plan: FarmPlan,
     from matfarm.cluster.connect import ClusterSettings, connect
     from matfarm.cluster.resources import worker_plan
     from matfarm.workers.isolation import resolve as resolve_isolation
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
     from matfarm.workers.supervisor import WorkerSettings
 
     workers, threads = worker_plan(os.cpu_count() or 1, plan.workers)

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import PRESETS, RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.service import service  # noqa: F401 - the job-service fixture
 
@@ -39,6 +39,9 @@ def hostile_expectation(text: str) -> tuple[str, tuple[str, ...]]:
 FAST = RenderSettings(samples=1, resolution=64, timeout_s=60.0)
 # The default preset at full size: for validity (the 12 KB rule is defined at 512x512).
 FULL = RenderSettings()
+# The test preset on one thread: for job-level tests that need the default's validity verdicts
+# but do not judge image quality (128x128, 2 samples, its own measured threshold).
+TEST = PRESETS["test"].replace(threads=1)
 
 
 def request(source: str, settings: RenderSettings = FAST, **kw) -> RenderRequest:

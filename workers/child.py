@@ -86,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
     widen = _pin(args.pool_cpus)
 
     from matfarm.workers import protocol
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
     from matfarm.workers.worker import BlenderWorker
 
     settings = msgspec.json.decode(args.settings, type=RenderSettings)

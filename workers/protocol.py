@@ -14,7 +14,7 @@ from typing import Any, BinaryIO, Literal
 import msgspec
 
 from matfarm.materials.graph import MaterialGraph
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 SCHEMA_VERSION = 1
 ErrorKind = Literal["policy", "syntax", "runtime", "timeout", "crash", "degenerate",

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The paper's studio scene and the render settings that go with it.
+"""The paper's studio scene (the render settings are ``workers/settings.py``).
 
 This module needs only the standard library and ``bpy``, so Debian's Blender 3.4.1 can load it
 by path (``tests/oracle``) and build the very same scene there: that is how matfarm's renders are
@@ -13,15 +13,12 @@ transform (the 3.x default; 5.0 defaults to AgX).
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
-from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-ENGINES = ("cycles", "eevee")
-DEVICES = ("cpu", "cuda", "optix", "hip", "metal", "oneapi")
-DENOISERS = ("none", "oidn", "optix")
+if TYPE_CHECKING:  # by name only: Blender 3.4.1 loads this file alone, by path
+    from matfarm.workers.settings import RenderSettings
 
 CAMERA_LOCATION = (0.0, 0.0, 2.78)
 LIGHT_ENERGY_W = 500.0
@@ -29,78 +26,6 @@ WORLD_COLOR = (0.1, 0.1, 0.1, 1.0)
 PLANE_SIZE = 2.0
 PLANE_NAME = "Plane"
 MATERIAL_NAME = "Material"
-
-
-@dataclass(frozen=True)
-class RenderSettings:
-    """Every render knob in one frozen object; the defaults are the measured CPU preset.
-
-    See ``docs/render-presets.md`` for the measurement behind the default samples.
-    """
-
-    engine: str = "cycles"
-    """``cycles`` or ``eevee`` (EEVEE needs a GPU to be practical: ~45 s per frame on a CPU)."""
-    device: str = "cpu"
-    """Cycles device: ``cpu`` or a GPU backend (``cuda``, ``optix``, ...)."""
-    samples: int = 8
-    """Cycles samples per pixel (fixed count, adaptive sampling off) or EEVEE TAA samples.
-
-    8 is the fewest at which sampling noise no longer pushes flat materials over the 12 KB
-    validity threshold (``docs/render-presets.md``)."""
-    resolution: int = 512
-    """Square output size in pixels; the paper renders 512x512."""
-    threads: int = 0
-    """CPU render threads; 0 lets Blender use every core."""
-    denoiser: str = "none"
-    """``none``, ``oidn`` or ``optix``; ``none`` keeps noise honest for the 12 KB rule."""
-    view_transform: str = "Filmic"
-    """Colour-management view transform; Filmic matches the Blender 3.x training renders."""
-    look: str = "None"
-    """Colour-management look."""
-    seed: int = 0
-    """Cycles sampling seed; fixed so the same program renders to the same pixels."""
-    jpeg_quality: int = 90
-    """JPEG quality of the output (Blender's default, which the paper inherited)."""
-    max_bounces: int = 12
-    """Cycles total light-path bounces (Blender's default)."""
-    timeout_s: float = 120.0
-    """Wall-clock limit for executing and rendering one program (the paper's render timeout)."""
-    memory_mb: int = 4096
-    """Resident-memory limit of a render worker process; above it the request is a crash."""
-
-    def __post_init__(self) -> None:
-        """Reject settings Blender would silently misread."""
-        if self.engine not in ENGINES:
-            raise ValueError(f"engine must be one of {ENGINES}, got {self.engine!r}")
-        if self.device not in DEVICES:
-            raise ValueError(f"device must be one of {DEVICES}, got {self.device!r}")
-        if self.denoiser not in DENOISERS:
-            raise ValueError(f"denoiser must be one of {DENOISERS}, got {self.denoiser!r}")
-        if not 1 <= self.samples <= 4096:
-            raise ValueError(f"samples must be in 1..4096, got {self.samples}")
-        if not 16 <= self.resolution <= 4096:
-            raise ValueError(f"resolution must be in 16..4096, got {self.resolution}")
-        if not 1 <= self.jpeg_quality <= 100:
-            raise ValueError(f"jpeg_quality must be in 1..100, got {self.jpeg_quality}")
-        if self.threads < 0 or self.timeout_s <= 0 or self.memory_mb < 256:
-            raise ValueError("threads >= 0, timeout_s > 0 and memory_mb >= 256 are required")
-
-    def replace(self, **changes: Any) -> RenderSettings:
-        """A copy with some fields changed (validated again)."""
-        return dataclasses.replace(self, **changes)
-
-    def to_dict(self) -> dict[str, Any]:
-        """Plain-JSON form, as written into results."""
-        return dataclasses.asdict(self)
-
-
-PRESETS: dict[str, RenderSettings] = {
-    "draft": RenderSettings(samples=4),  # noise can make flat colours count as valid
-    "default": RenderSettings(),
-    "quality": RenderSettings(samples=64),
-    "gpu": RenderSettings(device="optix", samples=64),
-    "eevee": RenderSettings(engine="eevee", samples=64),
-}
 
 
 def blender_version(bpy: Any) -> tuple[int, int]:

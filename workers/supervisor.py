@@ -34,7 +34,7 @@ from matfarm.settings import child_environment
 from matfarm.workers import isolation as iso
 from matfarm.workers import protocol
 from matfarm.workers.protocol import RenderRequest, RenderResult
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 log = logging.getLogger(__name__)
 POLL_S = 0.02

@@ -13,7 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-VALID_MIN_JPEG_BYTES = 12_000
+from matfarm.workers.settings import VALID_MIN_JPEG_BYTES
+
 _COM = 0xFE
 _SOS = 0xDA
 

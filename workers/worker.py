@@ -24,6 +24,7 @@ from matfarm.workers.execute import detect_dialect, execute_program
 from matfarm.workers.export import export_blend
 from matfarm.workers.groups import NodeGroupLibrary
 from matfarm.workers.protocol import RenderRequest, RenderResult
+from matfarm.workers.settings import RenderSettings
 from matfarm.workers.validate import judge, strip_jpeg_comments
 
 log = logging.getLogger(__name__)
@@ -46,7 +47,7 @@ def _id_collections(bpy: Any) -> list[str]:
 class BlenderWorker:
     """The in-process render worker (owns bpy for the life of the process)."""
 
-    def __init__(self, settings: studio.RenderSettings, workdir: Path,
+    def __init__(self, settings: RenderSettings, workdir: Path,
                  group_library: str | None = None, max_nodes: int = 256) -> None:
         import bpy
 
@@ -58,7 +59,7 @@ class BlenderWorker:
         self.served = 0
         self._build(settings)
 
-    def _build(self, settings: studio.RenderSettings) -> None:
+    def _build(self, settings: RenderSettings) -> None:
         self.settings = settings
         self.scene = studio.build_studio_scene(self.bpy, settings)
         self.plane = self.bpy.data.objects[studio.PLANE_NAME]
@@ -141,7 +142,7 @@ class BlenderWorker:
                                 rss_mb=rss_mb(), **common)
         jpeg, render_s = self._render()
         blend = self._export(material, req, jpeg) if req.export_blend else b""
-        verdict = judge(jpeg)
+        verdict = judge(jpeg, self.settings.min_jpeg_bytes)
         return RenderResult(valid=verdict.valid,
                             error_kind=None if verdict.valid else "degenerate",
                             reason=verdict.reason, jpeg=jpeg, jpeg_bytes=verdict.jpeg_bytes,
@@ -190,7 +191,7 @@ class BlenderWorker:
         self.plane.data.materials.clear()
         self.plane.data.materials.append(material)
         jpeg, render_s = self._render()
-        verdict = judge(jpeg)
+        verdict = judge(jpeg, self.settings.min_jpeg_bytes)
         return RenderResult(valid=verdict.valid,
                             error_kind=None if verdict.valid else "degenerate",
                             reason=verdict.reason, jpeg=jpeg, jpeg_bytes=verdict.jpeg_bytes,

@@ -33,9 +33,9 @@ OUT = Path(__file__).with_name("library-validity.json")
 def depends(source: str) -> dict[str, str]:
     """What a material's validity depends on (the record is stale when any differs)."""
     from matfarm.jobs.library_index import studio_depends
-    from matfarm.workers import studio
+    from matfarm.workers.settings import RenderSettings
 
-    preset = studio.RenderSettings().replace(threads=0).to_dict()
+    preset = RenderSettings().replace(threads=0).to_dict()
     scene = studio_depends()
     return {
         "source_sha256": hashlib.sha256(source.encode()).hexdigest(),
@@ -61,7 +61,7 @@ def main() -> None:
     """Render the materials and print (or write) the records."""
     from matfarm.materials.library import entries
     from matfarm.workers.protocol import RenderRequest
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
     from matfarm.workers.supervisor import Supervisor, WorkerSettings
 
     ap = argparse.ArgumentParser()
@@ -117,7 +117,7 @@ def _ends(sup, graph) -> dict:
     from matfarm.materials.mutate import ENDS, at_end
     from matfarm.materials.transpile import to_named
     from matfarm.workers.protocol import RenderRequest
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
 
     out: dict = {"depends": ends_depend()}
     for end in ENDS:

@@ -24,7 +24,7 @@ from matfarm.errors import MatfarmError
 
 def add_parser(sub: Any, name: str) -> None:
     """Register the subcommand."""
-    from matfarm.workers.studio import PRESETS
+    from matfarm.workers.settings import PRESETS
 
     p = sub.add_parser(name, help="parameter-space variations of material programs, packaged"
                        " for fine-tuning", description=__doc__,

@@ -40,7 +40,7 @@ def open_farm(args: argparse.Namespace, preset: str = "default") -> tuple[Any, A
     :func:`parallel_of` items at once; call ``stop`` (when not None) and ``farm.pool.close()``
     at the end."""
     from matfarm.commands.run import _farm
-    from matfarm.workers.studio import PRESETS
+    from matfarm.workers.settings import PRESETS
 
     return _farm(args, PRESETS[preset], jobs=parallel_of(args))
 

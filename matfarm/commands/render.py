@@ -21,7 +21,7 @@ from typing import Any
 from matfarm.errors import MatfarmError
 from matfarm.settings import load_settings
 from matfarm.workers.protocol import AssetInfo, RenderRequest, RenderResult
-from matfarm.workers.studio import DENOISERS, DEVICES, ENGINES, PRESETS, RenderSettings
+from matfarm.workers.settings import DENOISERS, DEVICES, ENGINES, PRESETS, RenderSettings
 
 MAX_PROGRAM_BYTES = 1_000_000
 

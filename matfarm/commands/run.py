@@ -132,7 +132,7 @@ def run(args: argparse.Namespace) -> int:
     from matfarm.jobs.inputs import PreparedInput
     from matfarm.jobs.models import JobSpec
     from matfarm.jobs.run import run_job
-    from matfarm.workers.studio import PRESETS
+    from matfarm.workers.settings import PRESETS
 
     out = args.out or Path("out") / f"run-{args.image.stem}"
     try:

@@ -30,12 +30,12 @@ from matfarm.jobs.asset_library import (
 )
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
+from tests.conftest import TEST
 
 pytestmark = [pytest.mark.blender]
 ROOT = Path(__file__).resolve().parents[2]
-FAST = RenderSettings(samples=1, threads=1)  # full 512x512: the 12 KB validity rule needs it
+FAST = TEST  # the test preset: its own threshold gives the default's validity verdicts
 SPEC = LibrarySpec(job=JobSpec(n=3, k=1, mcmc_iters=2, seed=5), variants=1, tags=["test lib"],
                    author="Ada", license="CC-BY-4.0", copyright="(c) 2025 Ada")
 USER_BRICKS = "0b7c1a52-3d2e-4f00-9a61-1234567890ab"

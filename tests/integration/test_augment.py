@@ -32,7 +32,7 @@ from matfarm.jobs.augment import (
 from matfarm.jobs.farm import Farm
 from matfarm.materials.tokens import EstimatedCounter
 from matfarm.workers.protocol import RenderRequest, RenderResult
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -15,7 +15,7 @@ from tests.service import ROOT
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
 PROGRAM = ROOT / "materials" / "library" / "brick" / "red_brick_running_bond.py"
-QUICK = {"n": 2, "k": 1, "mcmc_iters": 2, "preset": "draft", "seed": 2}
+QUICK = {"n": 2, "k": 1, "mcmc_iters": 2, "preset": "test", "seed": 2}
 
 
 def _post(service, token, kind, files, spec=None, **kw):
@@ -78,7 +78,7 @@ def test_an_augment_batch_end_to_end(service):
     token = service.token(name="ada")
     files = [("brick/red.py", PROGRAM.read_bytes(), "text/x-python")]
     resp = _post(service, token, "augment", files,
-                 {"variants": 1, "max_trials": 3, "preset": "draft", "seed": 4})
+                 {"variants": 1, "max_trials": 3, "preset": "test", "seed": 4})
     assert resp.status_code == 201, resp.text
     done = service.wait(token, resp.json()["id"], timeout=600)
     assert done["state"] == "done", (done, service.logs())
@@ -153,6 +153,6 @@ def test_output_routes_refuse_traversal_and_internal_files(service, eval_batch):
         resp = service.request("GET", f"/v1/batches/{bid}/files/{name}", token)
         assert resp.status_code == 404, (name, resp.status_code)
     # a run's own artifact routes do not serve batches, nor batch routes jobs
-    job = service.submit(token, EXAMPLE, {"n": 1, "k": 1, "mcmc_iters": 0, "preset": "draft"})
+    job = service.submit(token, EXAMPLE, {"n": 1, "k": 1, "mcmc_iters": 0, "preset": "test"})
     assert service.request("GET", f"/v1/batches/{job}", token).status_code == 404
     service.request("POST", f"/v1/jobs/{job}/cancel", token)

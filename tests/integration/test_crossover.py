@@ -14,7 +14,7 @@ from matfarm.materials.crossover import cross
 from matfarm.materials.library import entries
 from matfarm.materials.transpile import to_named, write_program
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 from tests.conftest import render_all
 from tests.oracle.fidelity import compare

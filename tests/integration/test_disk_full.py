@@ -22,14 +22,14 @@ from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.store import JobStore
 from matfarm.settings import load_settings
-from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
+from tests.conftest import TEST
 from tests.inprocess import api_client, queued, redis_store  # noqa: F401 - fixture
 
 pytestmark = [pytest.mark.blender]
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
-FAST = RenderSettings(samples=1, threads=1)
+FAST = TEST
 SPEC = JobSpec(n=4, k=2, mcmc_iters=2, seed=5)
 
 

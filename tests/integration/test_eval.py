@@ -24,12 +24,12 @@ from matfarm.actors.scorer import LocalScorer, RayScorer
 from matfarm.jobs.evaluate import EvalConfig, EvalSpec, config_spec, evaluate, load_dataset
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
-from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
+from tests.conftest import TEST
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 ROOT = Path(__file__).resolve().parents[2]
-FAST = RenderSettings(samples=1, threads=1)
+FAST = TEST
 GT = ROOT / "materials" / "library" / "brick" / "red_brick_running_bond.py"
 SPEC = EvalSpec(configs=[config_spec(JobSpec(seed=3), "lib:n=3,k=1,mcmc_iters=2"),
                          config_spec(JobSpec(seed=3), "lib-nomcmc:n=2,k=1,mcmc=off")],
@@ -132,7 +132,8 @@ def test_report_agrees_with_the_runs(uninterrupted):
             assert row["swd-pyramid"] == row["swd-pyramid before MCMC"]
     oracle = by[("oracle", "walls/b")]
     assert oracle["state"] == "done" and float(oracle["correctness"]) == 1.0
-    assert (out / "runs" / "oracle" / "walls" / "b" / "render.jpg").stat().st_size >= 12000
+    oracle_render = out / "runs" / "oracle" / "walls" / "b" / "render.jpg"
+    assert oracle_render.stat().st_size >= FAST.min_jpeg_bytes
     assert not list(out.rglob(".renders"))  # kept renders go once a run is done
 
     report = (out / "report.md").read_text()

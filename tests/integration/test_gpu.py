@@ -8,7 +8,7 @@ import shutil
 
 import pytest
 
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.builders import noise_program
 from tests.conftest import request

@@ -16,12 +16,12 @@ from matfarm.cluster.resources import BLENDER_SLOT, SCORER_SLOT
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.run import run_job
-from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 from tests.builders import strip_timings
+from tests.conftest import TEST
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
-FAST = RenderSettings(samples=1, threads=1)
+FAST = TEST
 SPEC = JobSpec(n=6, k=2, mcmc_iters=6, mcmc_batch=2, seed=11)
 EXAMPLE_IMAGE = "examples/images/brick_variant.jpg"
 

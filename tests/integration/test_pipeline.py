@@ -22,13 +22,12 @@ from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.run import run_job
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 from tests.builders import noise_program, strip_timings
-from tests.conftest import HOSTILE
+from tests.conftest import HOSTILE, TEST
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
-FAST = RenderSettings(samples=1, threads=1)
+FAST = TEST
 SPEC = JobSpec(n=6, k=2, mcmc_iters=4, mcmc_batch=2, seed=7, mcmc_scheme="fast")
 
 

@@ -15,8 +15,8 @@ from matfarm.materials.library import entries
 from matfarm.materials.mutate import mutate
 from matfarm.materials.params import parameter_space
 from matfarm.materials.transpile import to_named, write_program
-from matfarm.workers.studio import RenderSettings
-from tests.conftest import CORPUS_33, FULL, request
+from matfarm.workers.settings import RenderSettings
+from tests.conftest import CORPUS_33, TEST, request
 
 pytestmark = pytest.mark.blender
 CORPUS = sorted(CORPUS_33.glob("*.py"))
@@ -110,14 +110,15 @@ def test_mutated_programs_are_accepted_and_carry_their_values(supervisor):
 
 def test_mutated_programs_are_mostly_valid(supervisor):
     rng = np.random.default_rng(11)
-    # a spread of 20 (every library material's augmentation range ends are checked valid by
-    # test_library.py; this checks random draws inside them, through the real renderer)
-    picks = LIBRARY[::12] + CORPUS[::9]
+    # a spread of 38 (every library material's augmentation range ends are checked valid by
+    # test_library.py; this checks random draws inside them, through the real renderer, at
+    # the test preset: its threshold gives the default's verdicts, bench/test_preset.py)
+    picks = LIBRARY[::6] + CORPUS[::5]
     valid = 0
     for path in picks:
         res = _describe(supervisor, path.read_text())
         m = mutate(res.graph, rng, "aug")
-        out = supervisor.render(request(to_named(m.graph), FULL))
+        out = supervisor.render(request(to_named(m.graph), TEST))
         assert out.error_kind in (None, "degenerate"), out.reason
         valid += out.valid
     assert valid >= 0.75 * len(picks), f"{valid}/{len(picks)} valid"

@@ -14,7 +14,7 @@ import pytest
 
 from matfarm.actors.pool import RayRenderPool
 from matfarm.workers.protocol import RenderRequest
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 from tests.builders import noise_program
 

@@ -23,7 +23,7 @@ from tests.service import ROOT
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
-SMALL = {"n": 4, "k": 2, "mcmc_iters": 4, "preset": "draft", "seed": 1}
+SMALL = {"n": 4, "k": 2, "mcmc_iters": 4, "preset": "test", "seed": 1}
 
 
 

@@ -30,7 +30,7 @@ pytestmark = [pytest.mark.blender, pytest.mark.ray]
 GOOD = ROOT / "materials" / "library" / "brick" / "red_brick_running_bond.py"
 OTHER = ROOT / "materials" / "library" / "concrete" / "poured_concrete.py"
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
-QUICK = {"n": 1, "k": 1, "mcmc_iters": 0, "preset": "draft", "seed": 1}
+QUICK = {"n": 1, "k": 1, "mcmc_iters": 0, "preset": "test", "seed": 1}
 PASSWD_MARKER = "root:x:0:0"
 
 

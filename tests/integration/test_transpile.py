@@ -7,7 +7,7 @@ import pytest
 
 from matfarm.materials.library import entries
 from matfarm.materials.transpile import literal, to_named
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from tests.conftest import CORPUS_33, request
 
 pytestmark = pytest.mark.blender

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from matfarm.workers.isolation import resolve as resolve_isolation
-from matfarm.workers.studio import PRESETS
+from matfarm.workers.settings import PRESETS
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 

@@ -11,7 +11,7 @@ import time
 import pytest
 
 from matfarm.workers.protocol import AssetInfo
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import PRESETS, VALID_MIN_JPEG_BYTES, RenderSettings
 from matfarm.workers.supervisor import Supervisor, WorkerSettings
 from tests.builders import flat_principled_program, noise_program, program, uniform_program
 from tests.conftest import FAST, FULL, request
@@ -41,6 +41,44 @@ def test_uniform_colour_is_degenerate_under_default_preset(supervisor):
         assert res.error_kind == "degenerate"
         assert res.jpeg_bytes < 12_000
         assert "12000" in res.reason
+
+
+def test_the_test_preset_judges_with_its_own_threshold(supervisor):
+    """At 128x128 a textured program is ~a tenth of its 512 px size: the test preset's own
+    threshold keeps the default's verdicts where the paper's 12,000 B would call it flat."""
+    test = PRESETS["test"]
+    textured = supervisor.render(request(noise_program(), test))
+    assert textured.valid, textured.reason
+    assert test.min_jpeg_bytes <= textured.jpeg_bytes < VALID_MIN_JPEG_BYTES
+    flat = supervisor.render(request(uniform_program(), test))
+    assert not flat.valid and flat.error_kind == "degenerate"
+    assert f"under the {test.min_jpeg_bytes}-byte" in flat.reason
+    paper = supervisor.render(request(noise_program(), test.replace(
+        min_jpeg_bytes=VALID_MIN_JPEG_BYTES)))
+    assert not paper.valid and paper.jpeg == textured.jpeg  # same pixels, another rule
+
+
+def test_the_test_preset_gives_the_default_verdicts_near_the_rule(supervisor):
+    """Flat colours stay invalid and the library's smallest valid materials (14.6-17.6 KB at
+    the default preset, the nearest above the rule) stay valid at the test preset. (A flat
+    blue Principled with roughness 0.2, 10.8 KB at the default, is one of the 8 of 678
+    programs whose verdict the test preset gets wrong: BENCHMARKS.md, "Test suite".)"""
+    from matfarm.materials.library import entries
+
+    test = PRESETS["test"]
+    flats = [uniform_program(c) for c in [(0.5, 0.3, 0.2, 1.0), (0.9, 0.9, 0.9, 1.0),
+                                          (0.05, 0.2, 0.6, 1.0)]]
+    flats.append(flat_principled_program((0.8, 0.8, 0.8, 1.0), 0.5))
+    for src in flats:
+        res = supervisor.render(request(src, test))
+        assert not res.valid and res.error_kind == "degenerate", res.jpeg_bytes
+    nearest = {"concrete/white_matte_wall_paint", "leather/forest_green_suede",
+               "concrete/beige_eggshell_wall_paint"}
+    sources = {e.key: e.source for e in entries() if e.key in nearest}
+    assert set(sources) == nearest
+    for key, src in sources.items():
+        res = supervisor.render(request(src, test))
+        assert res.valid, (key, res.reason)
 
 
 def test_same_program_renders_same_pixels(supervisor):

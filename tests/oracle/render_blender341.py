@@ -9,11 +9,11 @@ Usage::
 Several programs in one call are rendered one after the other, each in a fresh factory
 scene (Blender starts once; that is most of an oracle render's time at small sizes).
 
-The studio scene comes from ``workers/studio.py`` (loaded by path, so the oracle and matfarm's
-workers build the very same scene); the program is then executed the way the paper's
-``render.py`` does it (REFERENCE.md section 3.3): a material named "Material" with an empty node
-tree, ``exec`` of the source in a fresh namespace holding ``bpy``, a call of ``shader_material``,
-and the material on the plane.
+The studio scene comes from ``workers/studio.py`` and its settings from ``workers/settings.py``
+(both loaded by path, so the oracle and matfarm's workers build the very same scene); the
+program is then executed the way the paper's ``render.py`` does it (REFERENCE.md section 3.3):
+a material named "Material" with an empty node tree, ``exec`` of the source in a fresh
+namespace holding ``bpy``, a call of ``shader_material``, and the material on the plane.
 
 Exit codes: 0 all rendered; 2 bad command line; 3 a Python error in any program (one
 ``ORACLE-ERROR: <program>: <error>`` line each, then the traceback; the other programs are still
@@ -28,8 +28,10 @@ import traceback
 
 import bpy
 
-STUDIO_PATH = os.path.normpath(
-    os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workers", "studio.py"))
+WORKERS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                        "workers"))
+STUDIO_PATH = os.path.join(WORKERS, "studio.py")
+SETTINGS_PATH = os.path.join(WORKERS, "settings.py")
 
 
 def parse_args(argv):
@@ -40,14 +42,15 @@ def parse_args(argv):
     p.add_argument("--samples", type=int, default=16)
     p.add_argument("--resolution", type=int, default=512)
     p.add_argument("--studio", default=STUDIO_PATH, help="path of workers/studio.py")
+    p.add_argument("--settings", default=SETTINGS_PATH, help="path of workers/settings.py")
     opts = p.parse_args(args)
     if len(opts.pairs) % 2:
         p.error("programs and outputs come in pairs")
     return opts
 
 
-def load_studio(path):
-    spec = importlib.util.spec_from_file_location("matfarm_studio", path)
+def load_by_path(name, path):
+    spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
     # dataclasses looks the defining module up in sys.modules while building the class.
     sys.modules[spec.name] = module
@@ -88,8 +91,9 @@ def main():
     opts = parse_args(sys.argv)
     failed = False
     try:
-        studio = load_studio(opts.studio)
-        settings = studio.RenderSettings(samples=opts.samples, resolution=opts.resolution)
+        studio = load_by_path("matfarm_studio", opts.studio)
+        settings_mod = load_by_path("matfarm_settings", opts.settings)
+        settings = settings_mod.RenderSettings(samples=opts.samples, resolution=opts.resolution)
     except Exception as exc:  # noqa: BLE001 - reported like a program error
         print(f"ORACLE-ERROR: studio: {exc}", flush=True)
         sys.exit(3)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 from tests.conftest import CORPUS_33, request
 from tests.oracle.fidelity import compare, oracle_binary, render_oracle_many
 

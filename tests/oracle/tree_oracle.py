@@ -118,7 +118,7 @@ def _matfarm_sides(bpy: Any, programs: list[Path], workdir: Path) -> dict[str, T
     """Each program run as the worker runs it (sandbox, 3.3 dialect, conversions)."""
     from matfarm.materials.sandbox import PolicyViolation, ProgramRuntimeError, ProgramSyntaxError
     from matfarm.workers.execute import detect_dialect, execute_program
-    from matfarm.workers.studio import RenderSettings
+    from matfarm.workers.settings import RenderSettings
     from matfarm.workers.worker import BlenderWorker
 
     worker = BlenderWorker(RenderSettings(samples=1, resolution=64), workdir)

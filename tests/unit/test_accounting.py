@@ -18,7 +18,7 @@ from matfarm.jobs.pipeline import sample_stage
 from matfarm.materials.graph import GraphLink, GraphNode, MaterialGraph
 from matfarm.samplers.base import Candidate, SampleRequest
 from matfarm.workers.protocol import RenderResult
-from matfarm.workers.studio import RenderSettings
+from matfarm.workers.settings import RenderSettings
 
 
 class ShuffledPool:

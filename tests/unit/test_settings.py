@@ -10,7 +10,7 @@ import pytest
 from matfarm.errors import ConfigError
 from matfarm.jobs.farm import Farm
 from matfarm.settings import child_environment, load_settings
-from matfarm.workers.studio import PRESETS, RenderSettings
+from matfarm.workers.settings import PRESETS, RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
 
 ENV = {"MATFARM_MAX_RENDERS": "7", "MATFARM_RECYCLE_RSS_MB": "900",
@@ -46,6 +46,15 @@ def test_defaults_and_bad_values():
         load_settings({"MATFARM_RENDER_TIMEOUT_S": "0"})
     with pytest.raises(ConfigError, match="MATFARM_RENDER_MEMORY_MB"):
         load_settings({"MATFARM_RENDER_MEMORY_MB": "12"})
+
+
+def test_the_test_preset_is_small_with_its_own_validity_threshold():
+    test, default = PRESETS["test"], PRESETS["default"]
+    assert (test.resolution, test.samples) == (128, 2)
+    assert default.min_jpeg_bytes == 12_000 and 0 < test.min_jpeg_bytes < 12_000
+    assert test.to_dict()["min_jpeg_bytes"] == test.min_jpeg_bytes  # recorded with results
+    with pytest.raises(ValueError, match="min_jpeg_bytes"):
+        RenderSettings(min_jpeg_bytes=-1)
 
 
 def test_a_bad_setting_is_one_clear_line_and_exit_code_2(monkeypatch, capsys):
