@@ -48,8 +48,12 @@ def studio_depends() -> dict[str, str]:
         bpy = metadata.version("bpy")
     except metadata.PackageNotFoundError:
         bpy = ""
-    return {"studio_sha256": hashlib.sha256(Path(studio.__file__).read_bytes()).hexdigest(),
-            "bpy": bpy}
+    return {"studio_sha256": _studio_sha256(), "bpy": bpy}
+
+
+@cache
+def _studio_sha256() -> str:
+    return hashlib.sha256(Path(studio.__file__).read_bytes()).hexdigest()
 
 
 def read_manifest(folder: Path) -> dict | None:
@@ -89,11 +93,12 @@ def _read(folder: Path, h: str) -> tuple[MaterialGraph, bytes] | None:
 
 
 def cache_key(source: str, settings: RenderSettings) -> str:
-    """A library render's cache key: its program and settings (threads aside), matfarm's
-    graph schema and transpiler versions."""
+    """A library render's cache key: its program and settings (threads aside), the studio
+    scene's code, matfarm's graph schema and transpiler versions (a cache made before a
+    change to the studio is not read after it)."""
     # threads left out: a Cycles render is the same at any thread count (test_worker.py)
-    blob = json.dumps([source, settings.replace(threads=0).to_dict(), GRAPH_SCHEMA_VERSION,
-                       TRANSPILER_VERSION],
+    blob = json.dumps([source, settings.replace(threads=0).to_dict(), _studio_sha256(),
+                       GRAPH_SCHEMA_VERSION, TRANSPILER_VERSION],
                       sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:32]
 

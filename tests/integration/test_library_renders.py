@@ -59,6 +59,15 @@ def test_a_shipped_render_is_what_blender_renders_now(supervisor, entry):
     assert graph == res.graph, entry.key
 
 
+def test_the_cache_key_follows_the_studio_scene(monkeypatch):
+    """A cache made before a change to the studio's code is not read after it."""
+    source = ENTRIES[0].source
+    before = cache_key(source, RANKING_SETTINGS)
+    assert before == cache_key(source, RANKING_SETTINGS.replace(threads=3))
+    monkeypatch.setattr(library_index, "_studio_sha256", lambda: "another studio")
+    assert cache_key(source, RANKING_SETTINGS) != before
+
+
 class CountingPool:
     """A real render pool that counts what it is asked to render."""
 
@@ -76,7 +85,8 @@ class CountingPool:
 def test_the_index_takes_the_shipped_renders_and_renders_only_what_they_lack(tmp_path):
     pool = CountingPool(LocalRenderPool(1, WorkerSettings(render=RANKING_SETTINGS)))
     try:
-        # a cache entry left from before (another studio scene) gives way to the shipped one
+        # a cache entry that differs under the same key (made with another bpy, or edited)
+        # gives way to the shipped one
         h0 = cache_key(ENTRIES[0].source, RANKING_SETTINGS)
         (tmp_path / "fresh" / "library").mkdir(parents=True)
         (tmp_path / "fresh" / "library" / f"{h0}.jpg").write_bytes(b"stale")
