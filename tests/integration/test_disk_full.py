@@ -21,7 +21,6 @@ from matfarm.api.runner import Runner
 from matfarm.jobs.farm import Farm
 from matfarm.jobs.models import JobSpec
 from matfarm.jobs.store import JobStore
-from matfarm.settings import load_settings
 from matfarm.workers.supervisor import WorkerSettings
 from tests.conftest import TEST
 from tests.inprocess import api_client, queued, redis_store  # noqa: F401 - fixture
@@ -58,16 +57,17 @@ def _fill(mount: Path, leave: int) -> Path:
     return filler
 
 
-def _runner(store):
+def _runner(store, cache: Path):
+    """A runner on the session's library cache (never the user's ~/.cache/matfarm)."""
     pool = LocalRenderPool(1, WorkerSettings(render=FAST))
-    cache = Path(load_settings().cache_dir).expanduser()
 
     def make_farm(p):
         return Farm(p, lambda m, t: LocalScorer(m, t), cache, FAST)
     return Runner(store, SharedPool(pool), make_farm, max_jobs=1), pool
 
 
-def test_a_full_artifact_disk_fails_jobs_clearly_and_loses_nothing(redis_store, small_disk):  # noqa: F811
+def test_a_full_artifact_disk_fails_jobs_clearly_and_loses_nothing(redis_store, small_disk,  # noqa: F811
+                                                                   library_cache):
     store = JobStore(redis_store.r, small_disk)
     client = api_client(store, ApiSettings())
     token = store.create_token("dora", "user")
@@ -83,7 +83,7 @@ def test_a_full_artifact_disk_fails_jobs_clearly_and_loses_nothing(redis_store, 
 
     _fill(small_disk, leave=EXAMPLE.stat().st_size + 300 * 1024)  # upload fits, outputs don't
     first, _ = store.create("dora", SPEC, "normal", EXAMPLE.read_bytes(), ".jpg")
-    runner, pool = _runner(store)
+    runner, pool = _runner(store, library_cache)
     try:
         asyncio.run(runner.run(asyncio.Event(), until_idle=True))
         failed = store.get(first.id)

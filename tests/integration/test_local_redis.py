@@ -78,12 +78,13 @@ def _tcp_listening(pid: int) -> list[str]:
 class Serve:
     """One ``matfarm serve`` process on its own data folder, no ``MATFARM_REDIS_URL``."""
 
-    def __init__(self, data: Path, *args: str, log: Path | None = None) -> None:
+    def __init__(self, data: Path, *args: str, cache: Path, log: Path | None = None) -> None:
         self.data, self.port = data, _free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.env = {k: v for k, v in os.environ.items() if k != "MATFARM_REDIS_URL"}
+        # the session's library cache, never the user's ~/.cache/matfarm
         self.env.update(MATFARM_DATA_DIR=str(data), MATFARM_RECLAIM_MS="3000",
-                        PYTHONUNBUFFERED="1")
+                        MATFARM_CACHE_DIR=str(cache), PYTHONUNBUFFERED="1")
         self.log = log or data.parent / f"serve-{data.name}-{self.port}.log"
         self.probe = "/healthz" if "--no-runner" in args else "/readyz"  # readyz: a runner
         with open(self.log, "ab") as out:
@@ -167,11 +168,11 @@ class Serve:
 
 
 @pytest.fixture
-def serve():
+def serve(library_cache):
     started: list[Serve] = []
 
     def start(data: Path, *args: str) -> Serve:
-        started.append(Serve(data, *args))
+        started.append(Serve(data, *args, cache=library_cache))
         return started[-1]
 
     yield start
