@@ -116,7 +116,9 @@ def test_mutated_programs_are_mostly_valid(supervisor):
     picks = LIBRARY[::6] + CORPUS[::5]
     valid = 0
     for path in picks:
-        res = _describe(supervisor, path.read_text())
+        # described at the render's settings: a worker that switches settings between two
+        # requests pays ~0.7 s for each switch (16.8 s against 1.5 s for 10 programs here)
+        res = _describe(supervisor, path.read_text(), settings=TEST)
         m = mutate(res.graph, rng, "aug")
         out = supervisor.render(request(to_named(m.graph), TEST))
         assert out.error_kind in (None, "degenerate"), out.reason
