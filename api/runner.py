@@ -38,7 +38,7 @@ from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import run_job
 from matfarm.jobs.scaling import PoolScaler
-from matfarm.jobs.store import TERMINAL, JobRecord, JobStore
+from matfarm.jobs.store import TERMINAL, JobRecord, JobStore, giving_up
 
 log = logging.getLogger(__name__)
 SAMPLING_KEYS = ("tried", "valid", "n", "k", "k_target", "n_max")
@@ -89,24 +89,39 @@ class Runner:
 
     async def run(self, stop: asyncio.Event, until_idle: bool = False) -> None:
         """Work until ``stop`` is set (``until_idle``: also stop when no job is left)."""
-        touched = swept = 0.0
+        last = {"touched": 0.0, "swept": 0.0}
         while not stop.is_set():
-            now = time.monotonic()
-            if not self._autoscale():
-                self._apply_pool_target()
-            self._heartbeat()
-            self._reap()
-            if now - touched > min(TOUCH_S, self.store.reclaim_ms / 3000):
-                self._touch()
-                touched = now
-            if now - swept > SWEEP_S:
-                await asyncio.to_thread(self.sweep)
-                swept = now
-            self._claim()
+            try:
+                await self._tick(last)
+            except Exception:
+                if not stop.is_set():
+                    raise
+                # told to stop, and the store stopped answering (its Redis went with the
+                # service): the jobs stay pending for the next runner
+                log.warning("the job store did not answer while stopping: %s",
+                            traceback.format_exc(limit=1))
+                break
             if until_idle and self._idle():
                 break
             await asyncio.sleep(TICK_S)
         await self.shutdown()
+
+    async def _tick(self, last: dict[str, float]) -> None:
+        """One round: the pool's size, the heartbeat, ended and cancelled jobs, fresh queue
+        entries, the artifact sweep and new jobs (``last``: when entries were last touched and
+        folders swept)."""
+        now = time.monotonic()
+        if not self._autoscale():
+            self._apply_pool_target()
+        self._heartbeat()
+        self._reap()
+        if now - last["touched"] > min(TOUCH_S, self.store.reclaim_ms / 3000):
+            self._touch()
+            last["touched"] = now
+        if now - last["swept"] > SWEEP_S:
+            await asyncio.to_thread(self.sweep)
+            last["swept"] = now
+        self._claim()
 
     def _reap(self) -> None:
         """Forget the jobs whose tasks have ended; cancel those whose cancellation was
@@ -173,6 +188,8 @@ class Runner:
             store.update(job_id, lambda r: _end(r, "failed", why))
         except Exception as err:  # a bug (or a full disk) must fail the job, not the runner
             view.close()
+            if giving_up():
+                return  # stopping with the store unreachable: left pending for the next runner
             why = _failure(job_id, err)
             store.update(job_id, lambda r: _end(r, "failed", why))
         else:

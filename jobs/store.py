@@ -18,6 +18,7 @@ from __future__ import annotations
 import hashlib
 import json
 import shutil
+import threading
 import time
 import uuid
 from collections.abc import Callable
@@ -65,15 +66,42 @@ class JobRecord(msgspec.Struct, kw_only=True):
     """How many times a runner has started the job (a resume counts)."""
 
 
+_GIVE_UP = threading.Event()
+"""Set when this process is stopping: a store call that fails gives up at once instead of
+retrying (see :func:`give_up_retries`)."""
+
+
+def give_up_retries() -> None:
+    """From now on a failed store call in this process raises at once. A stopping runner
+    calls this from its signal handler: with its Redis gone (a SIGKILLed service takes its
+    local Redis along), every call would otherwise retry for ~30 s and keep it alive for
+    minutes. Safe from a signal handler (it only sets a flag)."""
+    _GIVE_UP.set()
+
+
+def giving_up() -> bool:
+    """Whether :func:`give_up_retries` was called in this process."""
+    return _GIVE_UP.is_set()
+
+
 def connect_redis(url: str) -> Any:
-    """A client that retries through a Redis restart (about 30 s of backoff)."""
+    """A client that retries through a Redis restart (about 30 s of backoff), unless this
+    process has been told to stop (:func:`give_up_retries`)."""
     import redis
     from redis.backoff import ExponentialBackoff
     from redis.retry import Retry
 
+    class _Retry(Retry):
+        def call_with_retry(self, do: Any, fail: Any, *args: Any, **kwargs: Any) -> Any:
+            def failed(error: Exception, *count: Any) -> None:
+                fail(error, *count)
+                if _GIVE_UP.is_set():
+                    raise error
+            return super().call_with_retry(do, failed, *args, **kwargs)
+
     return redis.Redis.from_url(
         url, decode_responses=False, socket_timeout=10, socket_connect_timeout=5,
-        retry=Retry(ExponentialBackoff(cap=2.0, base=0.05), 40),
+        retry=_Retry(ExponentialBackoff(cap=2.0, base=0.05), 40),
         retry_on_error=[redis.ConnectionError, redis.TimeoutError, ConnectionError])
 
 

@@ -63,16 +63,24 @@ def run(args: argparse.Namespace) -> int:
 def _runner(env: Any, store: Any, args: argparse.Namespace) -> int:
     from matfarm.cluster.connect import disconnect
     from matfarm.farm import FarmPlan, build_runner
+    from matfarm.jobs.store import give_up_retries
 
     runner = build_runner(env, store, FarmPlan(workers=args.workers, jobs=args.max_jobs))
     stop = asyncio.Event()
 
     async def main() -> None:
         loop = asyncio.get_running_loop()
+
+        def stopping(*_: Any) -> None:
+            # A plain handler, not the loop's: it runs even while the loop is blocked in a
+            # store call that retries a Redis that is gone; those calls then give up at once.
+            give_up_retries()
+            loop.call_soon_threadsafe(stop.set)
+
         # SIGHUP too, whatever disposition was inherited (nohup ignores it): a closed terminal
         # stops the runner as cleanly as Ctrl-C
         for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
-            loop.add_signal_handler(sig, stop.set)
+            signal.signal(sig, stopping)
         await runner.run(stop)
 
     try:

@@ -206,7 +206,7 @@ def test_a_sigkilled_service_takes_its_redis_along_and_the_next_resumes_the_job(
     first.proc.wait(timeout=30)
     assert _wait_gone(redis_pid, 5), f"redis-server {redis_pid} outlived its service"
     assert not (data / "redis" / "redis.sock").exists()
-    assert _wait_gone(runners[0], 180), "the runner outlived its service"
+    assert _wait_gone(runners[0], 30), "the runner outlived its service by 30 s"
 
     second = serve(data, "--workers", "1", "--max-jobs", "1").ready()
     assert second.redis_pid != redis_pid

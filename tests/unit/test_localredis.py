@@ -33,3 +33,34 @@ def test_proc_checks_tell_a_live_process_from_a_dead_one_and_from_our_redis(tmp_
     assert alive(os.getpid()) and not alive(done.pid)
     assert not is_our_redis(os.getpid(), tmp_path)  # alive, but not a redis-server
     assert not is_our_redis(done.pid, tmp_path)
+
+
+GIVE_UP = """
+import socket, sys, threading, time
+from matfarm.jobs.store import connect_redis, give_up_retries
+s = socket.socket(); s.bind(("127.0.0.1", 0)); port = s.getsockname()[1]; s.close()
+client = connect_redis(f"redis://127.0.0.1:{port}/0")  # nothing listens: refused, retried
+if sys.argv[1] == "stop":
+    threading.Timer(1.0, give_up_retries).start()
+t0 = time.monotonic()
+try:
+    client.ping()
+except Exception as err:
+    print(type(err).__name__, round(time.monotonic() - t0, 1))
+"""
+
+
+@pytest.mark.parametrize("mode", ["stop", "keep"])
+def test_a_stopping_process_gives_up_on_a_redis_that_is_gone_a_running_one_retries(mode):
+    # (in a child: the flag is for the whole process)
+    import sys
+
+    try:
+        out = subprocess.run([sys.executable, "-c", GIVE_UP, mode], capture_output=True,
+                             text=True, timeout=6 if mode == "stop" else 4)
+    except subprocess.TimeoutExpired:
+        assert mode == "keep"  # still retrying after 4 s, as through a Redis restart
+        return
+    assert mode == "stop", out
+    name, seconds = out.stdout.split()
+    assert name == "ConnectionError" and float(seconds) < 4, out
