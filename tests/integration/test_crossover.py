@@ -1,10 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Crosses of real library materials: valid programs under the default preset, in both
-dialects (the ``named`` program and its ``vlmaterial`` 3.3 transpilation render alike)."""
+"""Crosses of real library materials: valid programs, in both dialects (the ``named``
+program and its ``vlmaterial`` 3.3 transpilation render alike).
+
+Every cross is judged at the test preset, whose threshold gives the default preset's
+verdicts (``bench/test_preset.py``); a rotating quarter (another each day) is rendered at the
+default preset as well, the paper's rule at 512x512."""
 
 from __future__ import annotations
 
 import uuid
+from datetime import date
 
 import numpy as np
 import pytest
@@ -16,7 +21,7 @@ from matfarm.materials.transpile import to_named, write_program
 from matfarm.workers.protocol import RenderRequest
 from matfarm.workers.settings import RenderSettings
 from matfarm.workers.supervisor import WorkerSettings
-from tests.conftest import render_all
+from tests.conftest import TEST, render_all
 from tests.oracle.fidelity import compare
 from tests.oracle.test_fidelity import CORR_MIN, MAE_MAX
 
@@ -29,6 +34,7 @@ PAIRS = [  # (a, b): together they reach all three operations (checked below)
 ]
 SETTINGS = RenderSettings()  # the default preset: the validity rule as jobs apply it
 CHECK = RenderSettings(samples=4, resolution=256)
+ROTATION = 4
 
 
 def _req(source, settings, **kw):
@@ -37,7 +43,7 @@ def _req(source, settings, **kw):
 
 @pytest.fixture(scope="module")
 def pool():
-    p = LocalRenderPool(2, WorkerSettings(render=SETTINGS))
+    p = LocalRenderPool(2, WorkerSettings(render=TEST))
     yield p
     p.close()
 
@@ -63,10 +69,20 @@ def test_crosses_cover_every_operation_and_differ_from_their_parents(crosses):
     assert len({to_named(c.graph) for c in crosses.values()}) > len(PAIRS)
 
 
-def test_crosses_are_valid_under_the_default_preset(pool, crosses):
-    got = render_all(pool, {tag: _req(to_named(c.graph), SETTINGS) for tag, c in crosses.items()})
+def _valid(pool, crosses, settings):
+    got = render_all(pool, {tag: _req(to_named(c.graph), settings) for tag, c in crosses.items()})
     for tag, res in got.items():
         assert res.valid, (tag, crosses[tag].operation, res.error_kind, res.reason)
+
+
+def test_crosses_are_valid_at_the_test_preset(pool, crosses):
+    _valid(pool, crosses, TEST)
+
+
+def test_a_rotating_quarter_of_the_crosses_is_valid_under_the_default_preset(pool, crosses):
+    tags = sorted(crosses)[date.today().toordinal() % ROTATION::ROTATION]
+    assert len(tags) == len(crosses) // ROTATION
+    _valid(pool, {tag: crosses[tag] for tag in tags}, SETTINGS)
 
 
 def test_crosses_transpile_to_the_33_dialect_and_render_alike(pool, crosses):
