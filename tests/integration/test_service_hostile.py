@@ -40,7 +40,7 @@ def hostile_service(tmp_path_factory, library_cache):
         pytest.skip("redis-server is not installed (scripts/setup.sh --test installs it)")
     root = tmp_path_factory.mktemp("hostile-service")
     svc = Service(root, env={"MATFARM_WORKER_PYTHON": str(launcher(root)),
-                             "MATFARM_RENDER_TIMEOUT_S": "60",
+                             "MATFARM_RENDER_TIMEOUT_S": "15",  # the endless attack waits it out
                              "MATFARM_RENDER_MEMORY_MB": "1536",
                              "MATFARM_CACHE_DIR": str(library_cache)})
     yield svc
