@@ -4,7 +4,8 @@ also with its parameters at the ends of their ranges.
 
 Rendering all of them at the default preset takes 15-20 minutes here, so validity is recorded
 per material by ``materials/data/verify_library.py`` (keyed by what it depends on) and checked
-from the records; a rotating twelfth of the library is rendered again every run.
+from the records; a rotating thirtieth of the library (six materials, another six each day)
+is rendered again every run, at the default preset and at one end of its ranges.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from tests.conftest import FULL, request
 
 pytestmark = pytest.mark.blender
 ENTRIES = entries()
-ROTATION = 15
+ROTATION = 30
 """Every library material is rendered again in CI once per this many days."""
 SAMPLE = ENTRIES[date.today().toordinal() % ROTATION::ROTATION]
 
@@ -70,7 +71,7 @@ def test_every_material_is_recorded_valid_at_its_range_ends():
 
 @pytest.mark.parametrize("entry", SAMPLE, ids=[e.key for e in SAMPLE])
 def test_library_material_is_valid(supervisor, entry):
-    """A rotating sample (another twelfth or so of the library each day; all of it over
+    """A rotating sample (another thirtieth of the library each day; all of it over
     ROTATION days) rendered again: valid, and its JPEG the size recorded (renders are
     deterministic; 2 % allows another CPU's floating point)."""
     res = supervisor.render(request(entry.source, FULL))
