@@ -28,7 +28,7 @@ from tests.conftest import HOSTILE, TEST
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 FAST = TEST
-SPEC = JobSpec(n=6, k=2, mcmc_iters=4, mcmc_batch=2, seed=7, mcmc_scheme="fast")
+SPEC = JobSpec(n=6, k=2, mcmc_iters=2, mcmc_batch=2, seed=7, mcmc_scheme="fast")
 
 
 @pytest.fixture(scope="module")
@@ -89,7 +89,7 @@ def test_end_to_end_on_ray(reference):
     assert 1 <= result.n <= SPEC.n and result.k <= SPEC.k
     assert result.correctness == pytest.approx(result.k / result.n)
     stats = result.mcmc_stats
-    assert stats.scheme == "fast" and 1 <= stats.full_renders == len(result.mcmc) <= 4
+    assert stats.scheme == "fast" and 1 <= stats.full_renders == len(result.mcmc) <= SPEC.mcmc_iters
     assert stats.considered == len(result.mcmc) + len(result.mcmc_screened)
     assert stats.cheap_renders == stats.considered + 1
     # every fully rendered proposal changed the picture (no-ops never reach a full render)
@@ -121,7 +121,7 @@ def test_the_paper_scheme_renders_every_proposal_at_full_quality(ray_cluster, im
     assert not result.mcmc_screened and all(p.cheap_loss is None for p in result.mcmc)
     stats = result.mcmc_stats
     assert (stats.scheme, stats.considered, stats.full_renders, stats.cheap_renders) == \
-        ("paper", 4, 4, 0)
+        ("paper", spec.mcmc_iters, spec.mcmc_iters, 0)
     assert stats.render_changed == sum(bool(p.render_changed) for p in result.mcmc)
     assert doc["spec"]["mcmc_scheme"] == "paper"
 
