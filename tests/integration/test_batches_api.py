@@ -15,7 +15,7 @@ from tests.service import ROOT
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
 PROGRAM = ROOT / "materials" / "library" / "brick" / "red_brick_running_bond.py"
-QUICK = {"n": 2, "k": 1, "mcmc_iters": 2, "preset": "test", "seed": 2}
+QUICK = {"n": 2, "k": 1, "mcmc_iters": 2, "preset": "test", "seed": 2, "colour_fit": False}
 
 
 def _post(service, token, kind, files, spec=None, **kw):

@@ -29,7 +29,7 @@ pytestmark = [pytest.mark.blender]
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
 FAST = TEST
-SPEC = JobSpec(n=4, k=2, mcmc_iters=2, seed=5)
+SPEC = JobSpec(n=4, k=2, mcmc_iters=2, seed=5, colour_fit=False)
 
 
 @pytest.fixture

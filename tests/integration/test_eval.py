@@ -31,8 +31,9 @@ pytestmark = [pytest.mark.blender, pytest.mark.ray]
 ROOT = Path(__file__).resolve().parents[2]
 FAST = TEST
 GT = ROOT / "materials" / "library" / "brick" / "red_brick_running_bond.py"
-SPEC = EvalSpec(configs=[config_spec(JobSpec(seed=3), "lib:n=3,k=1,mcmc_iters=2"),
-                         config_spec(JobSpec(seed=3), "lib-nomcmc:n=2,k=1,mcmc=off")],
+BASE = JobSpec(seed=3, colour_fit=False)  # colour fitting is tested in test_pipeline
+SPEC = EvalSpec(configs=[config_spec(BASE, "lib:n=3,k=1,mcmc_iters=2"),
+                         config_spec(BASE, "lib-nomcmc:n=2,k=1,mcmc=off")],
                 metrics=["style", "swd", "clip"], top=2)
 TIMES = {"time_s", "time_mcmc_s"}
 
@@ -230,7 +231,7 @@ def test_local_farm_runs_items_side_by_side(uninterrupted, dataset, cache, tmp_p
     """Items of a batch share one pool without mixing their renders (in-process workers)."""
     pool = LocalRenderPool(2, WorkerSettings(render=FAST))
     farm = Farm(pool, lambda m, t: LocalScorer(m, t), cache, FAST)
-    spec = EvalSpec(configs=[config_spec(JobSpec(seed=3), "a:n=3,k=1,mcmc_iters=2")],
+    spec = EvalSpec(configs=[config_spec(BASE, "a:n=3,k=1,mcmc_iters=2")],
                     metrics=["swd"])
     try:
         summary = asyncio.run(evaluate(dataset, spec, farm, tmp_path / "e", parallel=4))

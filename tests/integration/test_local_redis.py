@@ -24,7 +24,7 @@ import pytest
 from tests.service import ROOT, _free_port
 
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
-TINY = {"n": 2, "k": 1, "mcmc_iters": 2, "preset": "test", "seed": 7}
+TINY = {"n": 2, "k": 1, "mcmc_iters": 2, "preset": "test", "seed": 7, "colour_fit": False}
 
 pytestmark = pytest.mark.skipif(shutil.which("redis-server") is None,
                                 reason="redis-server is not installed (scripts/setup.sh --test)")

@@ -217,7 +217,7 @@ def _run(args, out):
 @pytest.mark.ray
 def test_run_with_the_hf_sampler_end_to_end(tiny, merged, tmp_path):
     base, ckpt, _, _ = tiny
-    args = ["--n", "16", "--k", "3", "--mcmc-iters", "2", "--seed", "3"]
+    args = ["--n", "16", "--k", "3", "--mcmc-iters", "2", "--seed", "3", "--preset", "test"]
     proc, result = _run(["--model", str(merged), *args], tmp_path / "ray")
     assert proc.returncode == 0, proc.stderr[-2000:]
     cands = result["candidates"]

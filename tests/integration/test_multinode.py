@@ -22,7 +22,7 @@ from tests.conftest import TEST
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 FAST = TEST
-SPEC = JobSpec(n=6, k=2, mcmc_iters=6, mcmc_batch=2, seed=11)
+SPEC = JobSpec(n=6, k=2, mcmc_iters=6, mcmc_batch=2, seed=11, colour_fit=False)
 EXAMPLE_IMAGE = "examples/images/brick_variant.jpg"
 
 

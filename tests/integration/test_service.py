@@ -23,7 +23,9 @@ from tests.service import ROOT
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 EXAMPLE = ROOT / "examples" / "images" / "brick_variant.jpg"
-SMALL = {"n": 4, "k": 2, "mcmc_iters": 4, "preset": "test", "seed": 1}
+SMALL = {"n": 4, "k": 2, "mcmc_iters": 4, "preset": "test", "seed": 1, "colour_fit": False}
+"""A small job. Colour fitting (about half of a small job's time) is on only where a test
+follows a whole default job: the end-to-end job and the killed runner's resume."""
 
 
 
@@ -54,7 +56,7 @@ def _events(service, token, job_id, **kw):
 
 def test_a_job_end_to_end_through_the_api(service):
     token = service.token(name="alice")
-    spec = json.dumps(SMALL)
+    spec = json.dumps({**SMALL, "colour_fit": True})
     first = service.request("POST", "/v1/jobs", token, files={"image": EXAMPLE.read_bytes()},
                             data={"spec": spec}, headers={"Idempotency-Key": "k-1"})
     assert first.status_code == 201, first.text
@@ -210,7 +212,7 @@ def test_concurrent_jobs_all_finish_and_cancel_frees_the_pool(service):
 
 def test_a_killed_runner_is_resumed_to_the_same_result(service):
     token = service.token(name="dave")
-    spec = {**SMALL, "n": 5, "k": 3, "mcmc_iters": 10, "seed": 21}
+    spec = {**SMALL, "n": 5, "k": 3, "mcmc_iters": 10, "seed": 21, "colour_fit": True}
     reference = service.submit(token, EXAMPLE, spec)
     assert service.wait(token, reference, timeout=600)["state"] == "done"
     job_id = service.submit(token, EXAMPLE, {**spec, "priority": "high"})
