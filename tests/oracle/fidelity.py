@@ -63,7 +63,8 @@ def render_oracle_many(pairs: list[tuple[Path, Path]], samples: int = 16,
     return out
 
 
-def _pixels(jpeg: bytes) -> np.ndarray:
+def pixels(jpeg: bytes) -> np.ndarray:
+    """A JPEG's RGB pixels in [0, 1]."""
     return np.asarray(Image.open(io.BytesIO(jpeg)).convert("RGB"), dtype=np.float64) / 255.0
 
 
@@ -80,7 +81,7 @@ def compare(a_jpeg: bytes, b_jpeg: bytes) -> dict[str, float]:
     8x8-averaged luminance (does the pattern match?); ``mean_rgb_diff``: largest difference of
     the per-channel image means.
     """
-    a, b = _pixels(a_jpeg), _pixels(b_jpeg)
+    a, b = pixels(a_jpeg), pixels(b_jpeg)
     if a.shape != b.shape:
         raise ValueError(f"image sizes differ: {a.shape} vs {b.shape}")
     sa, sb = _box(a, 8), _box(b, 8)

@@ -1,8 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Every 3.3 corpus program looks the same in matfarm (bpy 5.0.1) as in Blender 3.4.1.
 
-Both sides render the same studio with Cycles on the CPU at :data:`SETTINGS`; Blender 3.4.1
-(Debian's, the oracle) renders the whole corpus in one process. A program passes when its
+Both sides render the same studio with Cycles on the CPU at :data:`SETTINGS`. Blender 3.4.1's
+renders (Debian's, the oracle) are kept in ``references_341/`` (``tests/oracle/references.py``:
+used only while the programs, the scene, the settings and the Blender build are the ones they
+were made with; anything else is rendered by Blender 3.4.1 on the spot); the set must be
+current, and a rotating sixth of the corpus is rendered again in Blender 3.4.1 every run and
+must give the same pixels. A program passes when its
 pattern correlates (``corr_8px``) above :data:`CORR_MIN` and its tone and colour differ
 (``mae_8px``) below :data:`MAE_MAX`. The programs known to differ are listed with their
 measured values, the thresholds they are held to and why, in
@@ -15,13 +19,16 @@ BENCHMARKS.md (``bench/fidelity_341.py``).
 from __future__ import annotations
 
 import json
+from datetime import date
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from matfarm.workers.settings import RenderSettings
 from tests.conftest import CORPUS_33, request
-from tests.oracle.fidelity import compare, oracle_binary, render_oracle_many
+from tests.oracle import references
+from tests.oracle.fidelity import compare, oracle_binary, pixels, render_oracle_many
 
 pytestmark = [pytest.mark.blender, pytest.mark.oracle,
               pytest.mark.skipif(oracle_binary() is None,
@@ -34,13 +41,35 @@ PROGRAMS = sorted(CORPUS_33.glob("*.py"))
 KNOWN = json.loads((Path(__file__).with_name("known_render_differences.json")).read_text())
 
 
+ROTATION = 6
+ROTATED = PROGRAMS[date.today().toordinal() % ROTATION::ROTATION]
+
+
 @pytest.fixture(scope="module")
 def oracle_renders(tmp_path_factory):
     """Blender 3.4.1's render of every corpus program (bytes, or the error as a string)."""
-    out = tmp_path_factory.mktemp("oracle")
-    return render_oracle_many([(p, out / f"{p.stem}.jpg") for p in PROGRAMS],
-                              samples=SETTINGS.samples, resolution=SETTINGS.resolution,
-                              timeout=1200)
+    got, _ = references.oracle_renders(PROGRAMS, tmp_path_factory.mktemp("oracle"))
+    return got
+
+
+def test_the_kept_references_are_what_they_were_made_with():
+    assert (references.SAMPLES, references.RESOLUTION) == (SETTINGS.samples,
+                                                          SETTINGS.resolution)
+    found = references.problems(PROGRAMS)
+    assert not found, (f"{len(found)} Blender 3.4.1 references are not current (make them"
+                       f" again: .venv/bin/python -m tests.oracle.references): {found[:8]}")
+
+
+def test_a_rotating_sixth_renders_in_blender_341_as_kept(tmp_path):
+    kept = references.current(ROTATED)
+    assert set(kept) == set(ROTATED), "not current (see the test above)"
+    now = render_oracle_many([(p, tmp_path / f"{p.stem}.jpg") for p in ROTATED],
+                             samples=SETTINGS.samples, resolution=SETTINGS.resolution,
+                             timeout=600)
+    # the pixels, not the bytes: Blender 3.4.1 writes each render's time into the JPEG
+    differ = [p.stem for p in ROTATED
+              if isinstance(now[p], str) or not np.array_equal(pixels(now[p]), pixels(kept[p]))]
+    assert not differ, f"Blender 3.4.1 renders these differently now: {differ}"
 
 
 def test_the_known_differences_name_corpus_programs():
