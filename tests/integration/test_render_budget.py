@@ -21,8 +21,8 @@ from tests.service import Service
 
 REPO = Path(__file__).resolve().parents[2]
 IMAGE = REPO / "examples" / "images" / "brick_variant.jpg"
-BUDGET_S = 6
-BATCH_S = 3
+BUDGET_S = 3
+BATCH_S = 2
 SPEC = {"n": 40, "k": 40, "mcmc_iters": 60, "preset": "draft", "seed": 2, "colour_fit": False}
 """Unbudgeted, this job renders 40 candidates and 60 proposals (well over a minute here)."""
 
