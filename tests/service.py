@@ -8,6 +8,7 @@ client: tokens, submit, wait, and the faults (kill the runner, restart Redis).
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import socket
@@ -131,10 +132,16 @@ class Service:
     def close(self) -> None:
         for proc in (self.runner, self.api):
             if proc is not None and proc.poll() is None:
-                os.killpg(proc.pid, signal.SIGTERM)
+                # the process alone, as an operator stops it: a SIGTERM to its whole group
+                # also stops its Ray node first, and Ray's shutdown then waits ~9 s for it
+                proc.send_signal(signal.SIGTERM)
                 try:
                     proc.wait(timeout=30)
                 except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait(timeout=30)
+            if proc is not None:
+                with contextlib.suppress(ProcessLookupError):  # anything left in its group
                     os.killpg(proc.pid, signal.SIGKILL)
         if self.redis is not None:
             self.redis.terminate()

@@ -153,7 +153,7 @@ class Serve:
 
     def close(self) -> None:
         if self.proc.poll() is None:
-            os.killpg(self.proc.pid, signal.SIGTERM)
+            self.proc.send_signal(signal.SIGTERM)  # the service alone: it stops its runner
             try:
                 self.proc.wait(timeout=60)
             except subprocess.TimeoutExpired:
