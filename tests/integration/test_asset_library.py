@@ -36,8 +36,9 @@ from tests.conftest import TEST
 pytestmark = [pytest.mark.blender]
 ROOT = Path(__file__).resolve().parents[2]
 FAST = TEST  # the test preset: its own threshold gives the default's validity verdicts
-SPEC = LibrarySpec(job=JobSpec(n=3, k=1, mcmc_iters=2, seed=5, colour_fit=False), variants=1, tags=["test lib"],
-                   author="Ada", license="CC-BY-4.0", copyright="(c) 2025 Ada")
+SPEC = LibrarySpec(job=JobSpec(n=3, k=1, mcmc_iters=2, seed=5, colour_fit=False), variants=1,
+                   tags=["test lib"], author="Ada", license="CC-BY-4.0",
+                   copyright="(c) 2025 Ada")
 USER_BRICKS = "0b7c1a52-3d2e-4f00-9a61-1234567890ab"
 USER_CATS = f"""# a catalog file the user's Blender wrote
 VERSION 1
