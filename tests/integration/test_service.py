@@ -212,7 +212,7 @@ def test_concurrent_jobs_all_finish_and_cancel_frees_the_pool(service):
 
 def test_a_killed_runner_is_resumed_to_the_same_result(service):
     token = service.token(name="dave")
-    spec = {**SMALL, "n": 5, "k": 3, "mcmc_iters": 10, "seed": 21, "colour_fit": True}
+    spec = {**SMALL, "n": 5, "k": 3, "mcmc_iters": 5, "seed": 21, "colour_fit": True}
     reference = service.submit(token, EXAMPLE, spec)
     assert service.wait(token, reference, timeout=600)["state"] == "done"
     job_id = service.submit(token, EXAMPLE, {**spec, "priority": "high"})

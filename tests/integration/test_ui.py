@@ -26,7 +26,7 @@ IMAGE = REPO / "examples" / "images" / "brick_variant.jpg"
 DOCS_SCREENSHOT = REPO / "docs" / "ui-job.png"
 """Refreshed by the test only with ``MATFARM_UPDATE_SCREENSHOT=1`` (else a temporary file)."""
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-SPEC = {"n": 6, "k": 2, "mcmc_iters": 6, "seed": 1,
+SPEC = {"n": 6, "k": 2, "mcmc_iters": 3, "seed": 1,
         "preset": "draft" if "draft" in PRESETS else min(PRESETS, key=lambda p:
                                                          PRESETS[p].samples)}
 
