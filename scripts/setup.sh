@@ -35,13 +35,32 @@ PY=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
-.venv/bin/python -m pip install -q --upgrade pip
+# uv installs the same resolution as pip (all indexes weighed alike, as pip does) from pip's
+# own configuration, in parallel: ~25 s here against ~80 s for pip. pip stays the fallback.
+uv_args=(--python .venv/bin/python --index-strategy unsafe-best-match --compile-bytecode)
+while IFS= read -r setting; do
+  key=${setting%%=*}; value=${setting#*=}; value=${value//\'/}
+  case "$key" in
+    *.find-links) for v in $value; do uv_args+=(--find-links "$v"); done ;;
+    *.extra-index-url) for v in $value; do uv_args+=(--extra-index-url "$v"); done ;;
+    *.index-url) uv_args+=(--index-url "$value") ;;
+    *.constraint) for v in $value; do uv_args+=(--constraint "$v"); done ;;
+  esac
+done < <(.venv/bin/python -m pip config list 2>/dev/null || true)
+install() {  # install ARGS...: with uv when it is there, else with pip
+  if [ -x .venv/bin/uv ] || .venv/bin/python -m pip install -q uv >/dev/null 2>&1; then
+    .venv/bin/uv pip install -q "${uv_args[@]}" "$@" && return 0
+    echo "setup: uv could not install $*; trying pip" >&2
+  fi
+  .venv/bin/python -m pip install -q --upgrade pip
+  .venv/bin/python -m pip install -q "$@"
+}
 if [ $want_test = 1 ]; then
-  .venv/bin/python -m pip install -q -e ".[test]"
+  install -e ".[test]"
   # the model libraries at pyproject's floors, beside the venv (tests/floor_check.py)
-  .venv/bin/python -m pip install -q --no-deps --upgrade --target .floors -r scripts/floors.txt
+  install --no-deps --upgrade --target .floors -r scripts/floors.txt
 else
-  .venv/bin/python -m pip install -q -e .
+  install -e .
 fi
 if [ $want_test = 1 ]; then
   # the tests run under CI=true refuse to skip: say here, once, what did not install
