@@ -12,6 +12,7 @@ use): MCMC's cheap renders are scored so, both sides having lost the same detail
 from __future__ import annotations
 
 import asyncio
+import os
 
 import ray
 
@@ -74,8 +75,23 @@ class ScorerActor:
 
     def losses(self, jpegs: list[bytes], store: str | None = None,
                size: int | None = None) -> list[float]:
-        """See :meth:`LocalScorer.losses_now`."""
-        return self.local.losses_now(jpegs, store, size)
+        """See :meth:`LocalScorer.losses_now`.
+
+        A call with a ``store`` may describe what the store lacks (the library's renders,
+        once per machine: ~0.27 s an image on one core here) with every core of the machine,
+        then returns to the actor's thread count: a value does not depend on the thread count
+        (``tests/unit/scoring/test_appearance.py``), and the burst is over before the job's
+        renders start."""
+        import torch
+
+        if store is None:
+            return self.local.losses_now(jpegs, store, size)
+        before = torch.get_num_threads()
+        torch.set_num_threads(max(before, len(os.sched_getaffinity(0))))
+        try:
+            return self.local.losses_now(jpegs, store, size)
+        finally:
+            torch.set_num_threads(before)
 
     def shutdown(self) -> None:
         """Nothing to release beyond the process."""

@@ -12,18 +12,24 @@ Only metrics that split their work into ``describe`` and ``distance`` and name t
 ``descriptor_type`` (a dataclass of tensors and lists of tensors) can be stored; the others
 are scored as usual. The store never fails a job: a folder it cannot write or a damaged
 file is logged and the descriptor computed again.
+
+Scorers that fill one store at once (the concurrent items of a batch on a fresh machine, each
+with its own target) take turns through :meth:`DescriptorStore.filling`, an exclusive lock on
+the store's folder: the first describes what is missing, the others then read it.
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
+import fcntl
 import hashlib
 import io
 import json
 import logging
 import os
 import uuid
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -82,6 +88,23 @@ class DescriptorStore:
             with contextlib.suppress(OSError):
                 path.unlink(missing_ok=True)
             return None
+
+    @contextlib.contextmanager
+    def filling(self) -> Iterator[None]:
+        """Hold the store's lock (``flock`` on ``.filling.lock`` in its folder) while
+        describing what it lacks; load again inside, since another scorer may have just
+        stored it. Without a writable folder there is nothing to share and no lock."""
+        try:
+            self.dir.mkdir(parents=True, exist_ok=True)
+            fd = os.open(self.dir / ".filling.lock", os.O_RDWR | os.O_CREAT, 0o644)
+        except OSError:
+            yield
+            return
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX)
+            yield
+        finally:
+            os.close(fd)  # releases the lock
 
     def save(self, key: str, descriptor: Any) -> None:
         """Store ``descriptor`` under ``key`` (atomically; errors are logged once)."""

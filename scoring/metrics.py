@@ -182,16 +182,23 @@ class Scorer:
         values are the same, bit for bit, as without."""
         if store is None or not storable(self.metric):
             return self.score([decode_image(data) for data in images])
-        values = []
+        keys = [image_key(data) for data in images]
+        values: list[float | None] = [None] * len(images)
         with torch.inference_mode():
-            for data in images:
-                key = image_key(data)
+            for i, key in enumerate(keys):
                 desc = store.load(key, self.device)
-                if desc is None:
-                    desc = self.metric.describe(
-                        to_batch(decode_image(data), self.cfg.size, self.device))
-                    store.save(key, desc)
-                values.append(self.metric.distance(self._descriptor, desc).double().item())
+                if desc is not None:
+                    values[i] = self.metric.distance(self._descriptor, desc).double().item()
+            missing = [i for i, v in enumerate(values) if v is None]
+            if missing:
+                with store.filling():  # one scorer describes, the others wait and read
+                    for i in missing:
+                        desc = store.load(keys[i], self.device)
+                        if desc is None:
+                            desc = self.metric.describe(
+                                to_batch(decode_image(images[i]), self.cfg.size, self.device))
+                            store.save(keys[i], desc)
+                        values[i] = self.metric.distance(self._descriptor, desc).double().item()
         return MetricResult(self.metric.name, tuple(values), self.metric.higher_is_better)
 
     def store(self, root: str | Path) -> DescriptorStore:

@@ -4,6 +4,7 @@ recomputed, and a damaged or unwritable store never fails scoring."""
 
 from __future__ import annotations
 
+import concurrent.futures
 import io
 
 import numpy as np
@@ -89,3 +90,22 @@ def test_metrics_without_a_split_are_scored_as_usual(tmp_path):
     assert not storable(swd.scorer.metric)
     assert swd.losses_now([_jpeg(8)], str(tmp_path)) == swd.losses_now([_jpeg(8)])
     assert not any(tmp_path.iterdir())
+
+
+def test_scorers_filling_one_store_at_once_describe_each_image_once(tmp_path, monkeypatch):
+    """The concurrent items of a batch on a fresh machine: each scorer has its own target,
+    they fill one store at the same time, and only one of them describes the images."""
+    images = [_jpeg(10 + i) for i in range(6)]
+    scorers = [LocalScorer("appearance", _jpeg(20 + i), CFG) for i in range(3)]
+    calls = [0]
+    for s in scorers:
+        real = s.scorer.metric.describe
+
+        def counting(batch, real=real):
+            calls[0] += 1
+            return real(batch)
+        monkeypatch.setattr(s.scorer.metric, "describe", counting)
+    with concurrent.futures.ThreadPoolExecutor(3) as pool:
+        stored = list(pool.map(lambda s: s.losses_now(images, str(tmp_path)), scorers))
+    assert calls[0] == len(images)
+    assert stored == [s.losses_now(images) for s in scorers]  # bit for bit
