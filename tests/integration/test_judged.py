@@ -20,7 +20,7 @@ from matfarm.actors.pool import LocalRenderPool
 from matfarm.jobs import library_index
 from matfarm.jobs.library_index import RANKING_SETTINGS
 from matfarm.materials.library import entries
-from matfarm.scoring import ScoringConfig, get_metric
+from matfarm.scoring import Scorer, ScoringConfig, get_metric
 from matfarm.scoring.agreement import agreement, distance_table, load_judged
 from matfarm.scoring.images import load_image, pil_to_tensor
 from matfarm.workers.supervisor import WorkerSettings
@@ -41,8 +41,8 @@ def photos():
 
 
 @pytest.fixture(scope="module")
-def library_renders(library_cache):
-    """``{stem: image}`` of the judged library materials at the ranking preset, as the
+def library_jpegs(library_cache):
+    """``{stem: JPEG bytes}`` of the judged library materials at the ranking preset, as the
     library sampler renders them (the session's library cache)."""
     by_stem = {e.path.stem: e for e in entries()}
     missing = [m for m in JUDGED.materials if m not in by_stem]
@@ -52,12 +52,17 @@ def library_renders(library_cache):
         items = asyncio.run(library_index.library_renders(pool, library_cache))
     finally:
         pool.close()
+    stems = {by_stem[stem].key: stem for stem in JUDGED.materials}
+    return {stems[key]: jpeg for key, _, _, jpeg in items if key in stems}
+
+
+@pytest.fixture(scope="module")
+def library_renders(library_jpegs):
+    """``{stem: image}`` of the same renders."""
     out = {}
-    jpegs = {by_stem[stem].key: stem for stem in JUDGED.materials}
-    for key, _, _, jpeg in items:
-        if key in jpegs:
-            with Image.open(io.BytesIO(jpeg)) as img:
-                out[jpegs[key]] = pil_to_tensor(img)
+    for stem, jpeg in library_jpegs.items():
+        with Image.open(io.BytesIO(jpeg)) as img:
+            out[stem] = pil_to_tensor(img)
     return out
 
 
@@ -67,14 +72,25 @@ def _table(name, photos, library_renders):
 
 
 @pytest.fixture(scope="module")
-def appearance_table(photos, library_renders):
-    """appearance's distances, photos x the 179 judged materials (a few minutes: made once)."""
-    return _table("appearance", photos, library_renders)
+def appearance_table(photos, library_jpegs, library_cache):
+    """appearance's distances, photos x the 179 judged materials, computed as the library
+    ranking of a job computes them: the default configuration, the JPEGs' descriptors kept
+    in the session's store (a job earlier in the session described them; alone, this does)."""
+    store = library_cache / "descriptors"
+    stems = list(library_jpegs)
+    jpegs = [library_jpegs[s] for s in stems]
+    table = {}
+    for photo, image in photos.items():
+        scorer = Scorer("appearance", image)
+        values = scorer.score_encoded(jpegs, scorer.store(store)).values
+        table[photo] = dict(zip(stems, values, strict=True))
+    return table
 
 
 def test_appearance_agrees_with_the_judged_set(appearance_table):
     agr = agreement(JUDGED, appearance_table, "appearance")
-    # measured over all 179 materials (BENCHMARKS.md): top-1 25 %, top-3 50 %, 72/82 triplets
+    # measured over all 179 materials (BENCHMARKS.md, at the default 512 px, as here):
+    # top-1 25 %, top-3 50 %, 72/82 triplets (at 256 px top-1 falls to 2 of 12)
     assert len(agr.judged) == 12
     assert agr.top(3) >= 0.4, [(r.photo, r.top) for r in agr.photos]
     assert agr.top(1) >= 0.15, [(r.photo, r.top) for r in agr.photos]
@@ -82,6 +98,7 @@ def test_appearance_agrees_with_the_judged_set(appearance_table):
 
 
 def test_appearance_agrees_better_than_texture_swd(appearance_table, photos, library_renders):
+    # texture-swd at 256 px (it is not stored, and the comparison holds there too)
     new = agreement(JUDGED, appearance_table, "appearance")
     old = agreement(JUDGED, _table("texture-swd", photos, library_renders), "texture-swd")
     assert new.triplets_right > old.triplets_right + 15  # measured 72 against 47
