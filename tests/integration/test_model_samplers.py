@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 import torch
 
+from matfarm import cli
 from matfarm.errors import InputError
 from matfarm.jobs.inputs import prepare_input
 from matfarm.samplers.base import SampleRequest
@@ -253,7 +254,7 @@ def test_a_model_that_writes_no_valid_program(tiny, tmp_path, image_jpeg):
     assert all(not c["valid"] and c["error_kind"] for c in result["candidates"])
 
 
-def test_bad_model_choices_fail_before_any_work(tmp_path):
+def test_bad_model_choices_fail_before_any_work(tmp_path, capsys, monkeypatch):
     cases = [(["--model", str(tmp_path / "missing")], "no such model folder"),
              ([], "needs a model folder"),
              (["--model", str(tmp_path), "--sampling", "wild"], "unknown sampling preset"),
@@ -261,9 +262,20 @@ def test_bad_model_choices_fail_before_any_work(tmp_path):
              (["--model", str(tmp_path), "--top-p", "0"], "top_p"),
              (["--model", str(tmp_path), "--openai-dialect", "vllm"],
               "--openai-dialect is for --sampler openai")]
-    for args, message in cases:
-        proc, _ = _run(args, tmp_path / "out")
-        assert proc.returncode == 2 and message in proc.stderr, (args, proc.stderr)
+    # the first through the real command line; the others in this process (the same main):
+    # a choice that started any work would start Ray here and not return 2
+    proc, _ = _run(cases[0][0], tmp_path / "out")
+    assert proc.returncode == 2 and cases[0][1] in proc.stderr, proc.stderr
+    monkeypatch.setenv("MATFARM_CACHE_DIR", str(tmp_path / "cache"))
+    for args, message in cases[1:]:
+        try:
+            code = cli.main(["run", str(EXAMPLE), "--sampler", "hf", *args,
+                             "--out", str(tmp_path / "out")])
+        except SystemExit as exit_:  # argparse's own refusals
+            code = exit_.code
+        err = capsys.readouterr().err
+        assert code == 2 and message in err, (args, err)
+    assert not (tmp_path / "out").exists()
 
 
 def _vllm_ready() -> str | None:
