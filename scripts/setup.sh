@@ -62,6 +62,11 @@ if [ $want_test = 1 ]; then
 else
   install -e .
 fi
+# matfarm's own bytecode, written once here: where PYTHONDONTWRITEBYTECODE is set (it is on
+# this machine) every process (each Ray worker, each Blender child) would compile it again
+.venv/bin/python -m compileall -q -j 0 actors api cluster jobs matfarm samplers scoring workers \
+  >/dev/null
+.venv/bin/python -m compileall -q -l materials >/dev/null
 if [ $want_test = 1 ]; then
   # the tests run under CI=true refuse to skip: say here, once, what did not install
   problems=()
