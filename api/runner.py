@@ -38,7 +38,7 @@ from matfarm.jobs.outputs import RunFolder
 from matfarm.jobs.resume import KeptRenders
 from matfarm.jobs.run import run_job
 from matfarm.jobs.scaling import PoolScaler
-from matfarm.jobs.store import TERMINAL, JobRecord, JobStore, giving_up
+from matfarm.jobs.store import TERMINAL, JobRecord, JobStore, giving_up, store_unreachable
 
 log = logging.getLogger(__name__)
 SAMPLING_KEYS = ("tried", "valid", "n", "k", "k_target", "n_max")
@@ -93,8 +93,8 @@ class Runner:
         while not stop.is_set():
             try:
                 await self._tick(last)
-            except Exception:
-                if not stop.is_set():
+            except Exception as err:
+                if not stop.is_set() or not store_unreachable(err):
                     raise
                 # told to stop, and the store stopped answering (its Redis went with the
                 # service): the jobs stay pending for the next runner
@@ -188,7 +188,7 @@ class Runner:
             store.update(job_id, lambda r: _end(r, "failed", why))
         except Exception as err:  # a bug (or a full disk) must fail the job, not the runner
             view.close()
-            if giving_up():
+            if giving_up() and store_unreachable(err):
                 return  # stopping with the store unreachable: left pending for the next runner
             why = _failure(job_id, err)
             store.update(job_id, lambda r: _end(r, "failed", why))

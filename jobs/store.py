@@ -15,6 +15,7 @@ overwrite each other. Artifacts are files under the store's artifact root, never
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import shutil
@@ -84,25 +85,47 @@ def giving_up() -> bool:
     return _GIVE_UP.is_set()
 
 
-def connect_redis(url: str) -> Any:
-    """A client that retries through a Redis restart (about 30 s of backoff), unless this
-    process has been told to stop (:func:`give_up_retries`)."""
-    import redis
-    from redis.backoff import ExponentialBackoff
+@functools.cache
+def _retry_class() -> type:
+    """redis' ``Retry`` that gives up at once after :func:`give_up_retries` (made once; redis
+    is imported on first use)."""
     from redis.retry import Retry
 
-    class _Retry(Retry):
+    class GivingUpRetry(Retry):
         def call_with_retry(self, do: Any, fail: Any, *args: Any, **kwargs: Any) -> Any:
             def failed(error: Exception, *count: Any) -> None:
                 fail(error, *count)
                 if _GIVE_UP.is_set():
                     raise error
             return super().call_with_retry(do, failed, *args, **kwargs)
+    return GivingUpRetry
+
+
+def connect_redis(url: str) -> Any:
+    """A client that retries through a Redis restart (about 30 s of backoff), unless this
+    process has been told to stop (:func:`give_up_retries`)."""
+    import redis
+    from redis.backoff import ExponentialBackoff
 
     return redis.Redis.from_url(
         url, decode_responses=False, socket_timeout=10, socket_connect_timeout=5,
-        retry=_Retry(ExponentialBackoff(cap=2.0, base=0.05), 40),
+        retry=_retry_class()(ExponentialBackoff(cap=2.0, base=0.05), 40),
         retry_on_error=[redis.ConnectionError, redis.TimeoutError, ConnectionError])
+
+
+def store_unreachable(err: BaseException) -> bool:
+    """Whether ``err`` (or an error it was raised from) is the store not answering: a
+    connection or timeout error of redis or of the socket underneath."""
+    import redis
+
+    seen: set[int] = set()
+    while err is not None and id(err) not in seen:
+        if isinstance(err, (redis.ConnectionError, redis.TimeoutError, ConnectionError,
+                            TimeoutError)):
+            return True
+        seen.add(id(err))
+        err = err.__cause__ or err.__context__
+    return False
 
 
 class JobLimitError(MatfarmError):

@@ -64,3 +64,28 @@ def test_a_stopping_process_gives_up_on_a_redis_that_is_gone_a_running_one_retri
     assert mode == "stop", out
     name, seconds = out.stdout.split()
     assert name == "ConnectionError" and float(seconds) < 4, out
+
+
+def test_only_an_unanswering_store_leaves_a_stopping_runners_job_pending():
+    """A stopping runner leaves a job pending only when the store stopped answering; any
+    other error (a bug, a full disk) still fails the job or the runner."""
+    import redis
+
+    from matfarm.jobs.store import store_unreachable
+
+    def raised_from(outer: Exception, inner: Exception) -> Exception:
+        try:
+            try:
+                raise inner
+            except Exception as err:
+                raise outer from err
+        except Exception as err:  # noqa: BLE001 - the chained error is what is checked
+            return err
+
+    assert store_unreachable(redis.ConnectionError("Connection refused"))
+    assert store_unreachable(redis.TimeoutError("Timeout reading from socket"))
+    assert store_unreachable(ConnectionResetError(104, "reset"))
+    assert store_unreachable(raised_from(RuntimeError("progress"), redis.ConnectionError()))
+    assert not store_unreachable(ValueError("a bug"))
+    assert not store_unreachable(OSError(28, "No space left on device"))
+    assert not store_unreachable(raised_from(RuntimeError("x"), KeyError("y")))
