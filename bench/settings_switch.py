@@ -57,6 +57,9 @@ def main() -> int:
     rows = []
     try:
         for r in range(args.rounds):
+            # the round before ended on another thread count: one untimed render puts the
+            # child back on the job's, so the first timed cheap render does not restart it
+            _arm(sup, [(sources[0], cheap)])
             row = {"round": r,
                    "cheap": _arm(sup, [(s, cheap) for s in sources]),
                    "full": _arm(sup, [(s, full) for s in sources]),
