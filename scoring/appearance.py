@@ -227,12 +227,14 @@ class Appearance:
         colour, texture = [], []
         for i, (g, band) in enumerate(zip(gauss, bands, strict=True)):
             pix = _positions(*g.shape[-2:], 1, cfg.swd_patches, cfg, cfg.seed + 31 + i)
-            colour.append(trimmed_quantiles(sorted_projections(_patches(g, pix, 1), cdirs),
-                                            q, trim).contiguous())
+            colour.append(trimmed_quantiles(
+                sorted_projections(_patches(g, pix, 1), cdirs, contiguous=True), q, trim)
+                .contiguous())
             pat = _positions(*band.shape[-2:], TEXTURE_PATCH, cfg.swd_patches, cfg,
                              cfg.seed + 61 + i)
             texture.append(trimmed_quantiles(
-                sorted_projections(_patches(band, pat, TEXTURE_PATCH), tdirs), q, trim)
+                sorted_projections(_patches(band, pat, TEXTURE_PATCH), tdirs, contiguous=True),
+                q, trim)
                 .contiguous())
         return AppearanceDescriptor(colour, texture, median)
 

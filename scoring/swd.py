@@ -51,17 +51,44 @@ def random_directions(dim: int, count: int, seed: int, like: torch.Tensor) -> to
     return d.to(device=like.device, dtype=like.dtype)
 
 
-def sorted_projections(points: torch.Tensor, directions: torch.Tensor) -> torch.Tensor:
+def sorted_projections(points: torch.Tensor, directions: torch.Tensor,
+                       contiguous: bool = False) -> torch.Tensor:
     """Project point sets and sort each projection.
 
     Args:
         points: ``[B, N, D]``.
         directions: ``[D, K]``.
+        contiguous: Return a contiguous tensor (faster, for callers that only pick values
+            from it); by default the result is laid out as ``torch.sort`` lays it out, so
+            that sums over it add in the same order as ever (the same losses, bit for bit).
 
     Returns:
         ``[B, K, N]``, sorted along the last axis.
     """
-    return torch.sort((points @ directions).transpose(1, 2), dim=-1).values
+    projected = (points @ directions).transpose(1, 2)
+    if projected.device.type != "cpu" or projected.dtype != torch.float32:
+        return torch.sort(projected, dim=-1).values
+    ordered = sort_rows_f32(projected)
+    return ordered if contiguous else torch.empty_like(projected).copy_(ordered)
+
+
+def sort_rows_f32(values: torch.Tensor) -> torch.Tensor:
+    """``torch.sort(values, dim=-1).values`` (contiguous) for CPU float32, ~2x as fast here.
+
+    Each float's bits become an integer of the same order (negatives have their magnitude
+    bits flipped), its row number goes in the upper 32 bits, and the one flat int64 sort
+    that results (a radix sort in torch; a float sort along a dimension is a comparison sort
+    per row) is turned back into floats. The values are the very same but for the sign of
+    zero (``-0.0`` comes back as ``0.0``, equal to it). The descriptors' sorts are most of
+    the ``appearance`` metric's time. Not for NaN (the images are clamped).
+    """
+    shape = values.shape
+    bits = (values + 0.0).contiguous().view(torch.int32)  # + 0.0: no -0.0 left
+    keys = (bits ^ ((bits >> 31) & 0x7FFFFFFF)).to(torch.int64) + (1 << 31)
+    rows = torch.arange(keys.numel() // shape[-1], dtype=torch.int64).view(*shape[:-1], 1)
+    ordered = torch.sort((keys + (rows << 32)).flatten(), stable=True).values.view(shape)
+    bits = ((ordered & 0xFFFFFFFF) - (1 << 31)).to(torch.int32)
+    return (bits ^ ((bits >> 31) & 0x7FFFFFFF)).view(torch.float32)
 
 
 def resample_sorted(values: torch.Tensor, n: int) -> torch.Tensor:

@@ -172,3 +172,23 @@ def _protocol(name: str, photos: list[torch.Tensor], i: int
     y, x = (h - half) * (i % 3) // 2, (w - half) * (i // 3 % 3) // 2
     others = [p for j, p in enumerate(photos) if j != i]
     return photo, [photo[:, y:y + half, x:x + half]] + others
+
+
+def test_the_fast_row_sort_gives_torch_sorts_values():
+    from matfarm.scoring.swd import sort_rows_f32, sorted_projections
+
+    gen = torch.Generator().manual_seed(4)
+    values = torch.randn(3, 17, 257, generator=gen)
+    values[0, 0, :8] = torch.tensor([0.0, -0.0, float("inf"), -float("inf"), 1e-40, -1e-40,
+                                     3.0, 3.0])
+    values[1] = values[1].round()  # many ties
+    want = torch.sort(values, dim=-1).values
+    got = sort_rows_f32(values)
+    assert torch.equal(got, want) and got.is_contiguous()  # (-0.0 == 0.0)
+    points, dirs = torch.randn(2, 300, 12, generator=gen), torch.randn(12, 5, generator=gen)
+    plain = torch.sort((points @ dirs).transpose(1, 2), dim=-1).values
+    laid_out = sorted_projections(points, dirs)
+    assert torch.equal(laid_out, plain) and laid_out.stride() == plain.stride()
+    assert torch.equal(sorted_projections(points.double(), dirs.double()),
+                       torch.sort((points.double() @ dirs.double()).transpose(1, 2),
+                                  dim=-1).values)
