@@ -43,9 +43,10 @@ def _wait_port(port: int, proc: subprocess.Popen, timeout: float = 60.0) -> None
 class Service:
     """A running service and a client for it."""
 
-    def __init__(self, root: Path, env: dict[str, str] | None = None) -> None:
-        """Start the processes; ``env`` adds to (or overrides) their environment."""
-        self.root = root
+    def __init__(self, root: Path, env: dict[str, str] | None = None, workers: int = 1) -> None:
+        """Start the processes; ``env`` adds to (or overrides) their environment; the runner
+        has ``workers`` render workers."""
+        self.root, self.workers = root, workers
         self.redis_port, self.api_port = _free_port(), _free_port()
         self.url = f"http://127.0.0.1:{self.api_port}"
         self.env = {**os.environ, "MATFARM_REDIS_URL": f"redis://127.0.0.1:{self.redis_port}/0",
@@ -83,8 +84,8 @@ class Service:
         self.start_redis()
 
     def start_runner(self, max_jobs: int = 2) -> None:
-        self.runner = self._spawn(["runner", "--workers", "1", "--max-jobs", str(max_jobs)],
-                                  "runner")
+        self.runner = self._spawn(["runner", "--workers", str(self.workers), "--max-jobs",
+                                   str(max_jobs)], "runner")
 
     def kill_runner(self) -> None:
         """SIGKILL the runner and everything it started (its Ray, its Blender workers)."""

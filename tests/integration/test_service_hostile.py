@@ -42,7 +42,8 @@ def hostile_service(tmp_path_factory, library_cache):
     svc = Service(root, env={"MATFARM_WORKER_PYTHON": str(launcher(root)),
                              "MATFARM_RENDER_TIMEOUT_S": "15",  # the endless attack waits it out
                              "MATFARM_RENDER_MEMORY_MB": "1536",
-                             "MATFARM_CACHE_DIR": str(library_cache)})
+                             "MATFARM_CACHE_DIR": str(library_cache)},
+                  workers=2)  # the endless attack holds one; the other items go on beside it
     yield svc
     svc.close()
 
@@ -97,6 +98,9 @@ def test_the_hostile_corpus_and_a_native_crash_through_the_api(hostile_service):
     cluster = svc.request("GET", "/v1/cluster", svc.token(role="operator", name="op")).json()
     workers = sum(r["workers"] for r in cluster["runners"])
     assert cluster["isolation"] == [resolve_isolation("auto")], cluster
-    assert workers == 1 and len(blender_children(svc.runner.pid)) == workers, cluster
+    # the pool is back to its size, and no Blender outlived its worker (a worker whose child
+    # was killed starts the next one on its next render, so some may be between children)
+    assert workers == svc.workers and 1 <= len(blender_children(svc.runner.pid)) <= workers, \
+        cluster
     job = svc.submit(token, EXAMPLE, QUICK)
     assert svc.wait(token, job, timeout=600)["state"] == "done", svc.logs()

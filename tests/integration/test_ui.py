@@ -17,7 +17,6 @@ from pathlib import Path
 import pytest
 
 from matfarm.workers.isolation import resolve as resolve_isolation
-from matfarm.workers.settings import PRESETS
 
 pytestmark = [pytest.mark.blender, pytest.mark.ray]
 
@@ -25,10 +24,12 @@ REPO = Path(__file__).resolve().parents[2]
 IMAGE = REPO / "examples" / "images" / "brick_variant.jpg"
 DOCS_SCREENSHOT = REPO / "docs" / "ui-job.png"
 """Refreshed by the test only with ``MATFARM_UPDATE_SCREENSHOT=1`` (else a temporary file)."""
+UPDATE_SCREENSHOT = os.environ.get("MATFARM_UPDATE_SCREENSHOT") == "1"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+# the pages are checked against the job's own records, not for image quality: the test preset
+# (128 px), but the draft preset's 512 px renders for the screenshot the docs show
 SPEC = {"n": 6, "k": 2, "mcmc_iters": 3, "seed": 1,
-        "preset": "draft" if "draft" in PRESETS else min(PRESETS, key=lambda p:
-                                                         PRESETS[p].samples)}
+        "preset": "draft" if UPDATE_SCREENSHOT else "test"}
 
 needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="no chromium binary on PATH")
 
@@ -176,7 +177,7 @@ def test_job_page_renders_a_finished_job(service, finished):
     links = {a.attrs.get("data-name") for a in root.find(id="downloads")[0].find("a")}
     assert {"best.py", "best_vlmaterial.py", "best.jpg", "result.json"} <= links
 
-    shot = DOCS_SCREENSHOT if os.environ.get("MATFARM_UPDATE_SCREENSHOT") == "1" else \
+    shot = DOCS_SCREENSHOT if UPDATE_SCREENSHOT else \
         service.root / "ui-job.png"
     shot.unlink(missing_ok=True)
     chromium(page_url(service, token, f"job/{job_id}"), f"--screenshot={shot}",
