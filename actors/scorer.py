@@ -77,8 +77,8 @@ class ScorerActor:
                size: int | None = None) -> list[float]:
         """See :meth:`LocalScorer.losses_now`.
 
-        A call with a ``store`` may describe what the store lacks (the library's renders,
-        once per machine: ~0.27 s an image on one core here) with every core of the machine,
+        A call with a ``store`` may describe what the store lacks (the library's 179
+        renders, once per machine) with every core of the machine,
         then returns to the actor's thread count: a value does not depend on the thread count
         (``tests/unit/scoring/test_appearance.py``), and the burst is over before the job's
         renders start."""

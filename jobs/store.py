@@ -110,18 +110,22 @@ def connect_redis(url: str) -> Any:
     return redis.Redis.from_url(
         url, decode_responses=False, socket_timeout=10, socket_connect_timeout=5,
         retry=_retry_class()(ExponentialBackoff(cap=2.0, base=0.05), 40),
-        retry_on_error=[redis.ConnectionError, redis.TimeoutError, ConnectionError])
+        retry_on_error=list(_unanswered()))
+
+
+def _unanswered() -> tuple[type[BaseException], ...]:
+    """The errors of a store that does not answer: the ones a client retries."""
+    import redis
+
+    return redis.ConnectionError, redis.TimeoutError, ConnectionError
 
 
 def store_unreachable(err: BaseException) -> bool:
     """Whether ``err`` (or an error it was raised from) is the store not answering: a
     connection or timeout error of redis or of the socket underneath."""
-    import redis
-
     seen: set[int] = set()
     while err is not None and id(err) not in seen:
-        if isinstance(err, (redis.ConnectionError, redis.TimeoutError, ConnectionError,
-                            TimeoutError)):
+        if isinstance(err, (*_unanswered(), TimeoutError)):  # (and a socket's own timeout)
             return True
         seen.add(id(err))
         err = err.__cause__ or err.__context__
